@@ -1,0 +1,1 @@
+//! PidController FMU: one PID loop per lumbar level driving the left or right muscle.

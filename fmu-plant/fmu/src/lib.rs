@@ -1,0 +1,1 @@
+//! SpinePlant FMU: the plant core behind the FMI 2.0 co-simulation interface.

@@ -1,0 +1,1 @@
+//! The spine plant: corotational beam-column finite elements of the lumbar spine with Hill muscles.
