@@ -1,1 +1,3 @@
 //! The spine plant: corotational beam-column finite elements of the lumbar spine with Hill muscles.
+
+pub mod statics;

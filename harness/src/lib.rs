@@ -1,1 +1,9 @@
-//! FMI 2.0 co-simulation master: FMU loading, SSP systems, fixed-step algorithms, results, and the spine-cosim CLI.
+//! FMI 2.0 co-simulation master: FMU loading, SSP systems, fixed-step algorithms, results, and the
+//! `spine-cosim` CLI.
+
+pub mod cli;
+pub mod fmi;
+pub mod master;
+pub mod results;
+pub mod ssp;
+pub mod summary;

@@ -1,0 +1,1 @@
+//! Static analyses of the plant: static inverse, follower-load equilibrium, stability eigenvalues.

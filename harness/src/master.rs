@@ -1,0 +1,1 @@
+//! Fixed-step co-simulation algorithms (Jacobi, Gauss-Seidel) over connected FMU instances.

@@ -1,0 +1,1 @@
+//! Recorded results: CSV time series in the layout fmpy writes.
