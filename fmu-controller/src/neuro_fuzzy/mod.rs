@@ -1,0 +1,279 @@
+//! The paper's controller: ten SISO fuzzy neuro-controllers with emotional-learning critics (Eqs. 5-10).
+//!
+//! For the muscle at node L_i on side s: e = Z_target − Z (mm), ė = −Ż (mm/s), ∫e (mm·s);
+//! r_e = h1 e + h2 ė + h3 ∫e; r_α = |α|; α = Σ w_i φ_i(ê, ė̂) from a zero-order Takagi-Sugeno network
+//! ([`network`]); the weights follow ẇ_i = η (k_e h1 r_e j − k_α α) φ_i ([`learning`]), are projected onto
+//! [0, 1] after every step, and start at 0. j = +1 for `_right`, −1 for `_left`
+//! ([`crate::names::Side::jacobian_sign`]).
+//!
+//! Deterministic: plain sequential f64 arithmetic, no hashing, no threads; identical inputs and state give
+//! bit-identical outputs.
+
+pub mod critic;
+pub mod learning;
+pub mod network;
+mod params;
+
+pub use params::NeuroFuzzyParams;
+
+use crate::controller::Controller;
+use crate::error::ControllerError;
+use crate::measurement::{Measurement, validate_step};
+use crate::names::{N_MUSCLES, Side, level_of_muscle};
+use crate::param_spec::ParameterSet;
+use critic::{CriticGains, ErrorSignals};
+use learning::{WeightRule, project_unit};
+use network::{FuzzyNetwork, activation};
+use serde::{Deserialize, Serialize};
+
+/// The learned state of one SISO controller.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct MuscleState {
+    /// Rule weights w_i (1, each in [0, 1]), rule (a, b) at index a·n + b.
+    pub weights: Vec<f64>,
+    /// ∫e dt of the muscle's node (mm·s).
+    pub error_integral_mm_s: f64,
+}
+
+/// The state of all ten controllers, in [`crate::names::MUSCLE_NAMES`] order; serialisable by value.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct NeuroFuzzyState {
+    /// One state per muscle.
+    pub muscles: Vec<MuscleState>,
+}
+
+impl NeuroFuzzyState {
+    /// The initial state: zero weights (so α = 0, the paper's zero initial activation), zero integrals.
+    pub fn initial(rule_count: usize) -> Self {
+        NeuroFuzzyState {
+            muscles: (0..N_MUSCLES)
+                .map(|_| MuscleState {
+                    weights: vec![0.0; rule_count],
+                    error_integral_mm_s: 0.0,
+                })
+                .collect(),
+        }
+    }
+}
+
+/// Diagnostic signals of one muscle's controller.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct MuscleDiagnostics {
+    /// The critic r_e = h1 e + h2 ė + h3 ∫e (mm).
+    pub r_e_mm: f64,
+    /// ∫e (mm·s).
+    pub error_integral_mm_s: f64,
+    /// The cost E of Eq. 5 (1).
+    pub cost: f64,
+    /// The activation α (1).
+    pub activation: f64,
+}
+
+/// Ten SISO neuro-fuzzy controllers with their parameters and learned state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NeuroFuzzyController {
+    params: NeuroFuzzyParams,
+    network: FuzzyNetwork,
+    state: NeuroFuzzyState,
+}
+
+impl NeuroFuzzyController {
+    /// Controllers with parameters `params` (checked against their ranges) in the initial state.
+    pub fn new(params: NeuroFuzzyParams) -> Result<Self, ControllerError> {
+        params.validate()?;
+        let network = Self::network_of(&params);
+        let state = NeuroFuzzyState::initial(params.rule_count());
+        Ok(NeuroFuzzyController {
+            params,
+            network,
+            state,
+        })
+    }
+
+    fn network_of(p: &NeuroFuzzyParams) -> FuzzyNetwork {
+        FuzzyNetwork::new(
+            p.membership_count,
+            p.membership_width,
+            p.error_scale_mm,
+            p.error_rate_scale_mm_per_s,
+        )
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &NeuroFuzzyParams {
+        &self.params
+    }
+
+    /// Replaces the parameters (checked). The learned state is kept if the number of rules is unchanged,
+    /// otherwise it returns to the initial state.
+    pub fn set_params(&mut self, params: NeuroFuzzyParams) -> Result<(), ControllerError> {
+        params.validate()?;
+        if params.rule_count() != self.params.rule_count() {
+            self.state = NeuroFuzzyState::initial(params.rule_count());
+        }
+        self.network = Self::network_of(&params);
+        self.params = params;
+        Ok(())
+    }
+
+    /// The learned state.
+    pub fn state(&self) -> &NeuroFuzzyState {
+        &self.state
+    }
+
+    /// Restores a state; it must have ten muscles, n² weights each in [0, 1], finite integrals.
+    pub fn set_state(&mut self, state: NeuroFuzzyState) -> Result<(), ControllerError> {
+        let rules = self.params.rule_count();
+        if state.muscles.len() != N_MUSCLES {
+            return Err(ControllerError::InvalidState {
+                reason: format!("{} muscles, expected {N_MUSCLES}", state.muscles.len()),
+            });
+        }
+        for (m, s) in state.muscles.iter().enumerate() {
+            if s.weights.len() != rules {
+                return Err(ControllerError::InvalidState {
+                    reason: format!(
+                        "muscle {m} has {} weights, expected n² = {rules}",
+                        s.weights.len()
+                    ),
+                });
+            }
+            if s.weights.iter().any(|w| !(0.0..=1.0).contains(w))
+                || !s.error_integral_mm_s.is_finite()
+            {
+                return Err(ControllerError::InvalidState {
+                    reason: format!(
+                        "muscle {m}: weights must be in [0, 1] and the integral finite"
+                    ),
+                });
+            }
+        }
+        self.state = state;
+        Ok(())
+    }
+
+    /// The weight rule's constants for muscle `muscle`.
+    pub fn weight_rule(&self, muscle: usize) -> WeightRule {
+        let p = &self.params;
+        WeightRule {
+            eta_per_s: p.eta_per_s,
+            k_e_per_mm2: p.k_e_per_mm2[level_of_muscle(muscle)],
+            h1: p.h1,
+            h3_per_s: p.h3_per_s,
+            k_alpha: p.k_alpha,
+            jacobian_mm: Side::of_muscle(muscle).jacobian_sign(),
+        }
+    }
+
+    /// The critic gains h1, h2, h3.
+    pub fn critic_gains(&self) -> CriticGains {
+        CriticGains {
+            h1: self.params.h1,
+            h2_s: self.params.h2_s,
+            h3_per_s: self.params.h3_per_s,
+        }
+    }
+
+    /// The fuzzy network shared by the ten controllers.
+    pub fn network(&self) -> &FuzzyNetwork {
+        &self.network
+    }
+
+    /// e and ė of muscle `muscle`'s node for measurement `m`.
+    pub fn error_signals(&self, m: &Measurement, muscle: usize) -> ErrorSignals {
+        let level = level_of_muscle(muscle);
+        ErrorSignals::new(
+            self.params.target_z_mm[level],
+            m.z_mm[level],
+            m.z_dot_mm_per_s[level],
+        )
+    }
+
+    /// Normalised firing strengths φ of muscle `muscle`'s network for measurement `m`.
+    pub fn firing_strengths(&self, m: &Measurement, muscle: usize) -> Vec<f64> {
+        let s = self.error_signals(m, muscle);
+        self.network
+            .firing_strengths(s.error_mm, s.error_rate_mm_per_s)
+    }
+
+    /// The diagnostics of all ten controllers (r_e, ∫e, E of Eq. 5, α) for measurement `m`.
+    pub fn diagnostics(&self, m: &Measurement) -> Result<[MuscleDiagnostics; 10], ControllerError> {
+        m.validate()?;
+        let gains = self.critic_gains();
+        Ok(std::array::from_fn(|muscle| {
+            let s = self.error_signals(m, muscle);
+            let unit = &self.state.muscles[muscle];
+            let phi = self
+                .network
+                .firing_strengths(s.error_mm, s.error_rate_mm_per_s);
+            let alpha = activation(&unit.weights, &phi);
+            let r_e = gains.error_critic(&s, unit.error_integral_mm_s);
+            let k_e = self.params.k_e_per_mm2[level_of_muscle(muscle)];
+            MuscleDiagnostics {
+                r_e_mm: r_e,
+                error_integral_mm_s: unit.error_integral_mm_s,
+                cost: critic::cost(k_e, r_e, self.params.k_alpha, alpha),
+                activation: alpha,
+            }
+        }))
+    }
+
+    /// ẇ = −η ∂E/∂w (1/s) of muscle `muscle` at the current state and measurement `m`.
+    pub fn weight_rates(
+        &self,
+        m: &Measurement,
+        muscle: usize,
+    ) -> Result<Vec<f64>, ControllerError> {
+        m.validate()?;
+        let s = self.error_signals(m, muscle);
+        let unit = &self.state.muscles[muscle];
+        let phi = self
+            .network
+            .firing_strengths(s.error_mm, s.error_rate_mm_per_s);
+        let alpha = activation(&unit.weights, &phi);
+        let r_e = self
+            .critic_gains()
+            .error_critic(&s, unit.error_integral_mm_s);
+        Ok(self.weight_rule(muscle).weight_rates(r_e, alpha, &phi))
+    }
+}
+
+impl Controller for NeuroFuzzyController {
+    fn activations(&self, m: &Measurement) -> Result<[f64; 10], ControllerError> {
+        m.validate()?;
+        Ok(std::array::from_fn(|muscle| {
+            activation(
+                &self.state.muscles[muscle].weights,
+                &self.firing_strengths(m, muscle),
+            )
+        }))
+    }
+
+    fn step(&mut self, m: &Measurement, h_s: f64) -> Result<(), ControllerError> {
+        m.validate()?;
+        validate_step(h_s)?;
+        let gains = self.critic_gains();
+        for muscle in 0..N_MUSCLES {
+            let s = self.error_signals(m, muscle);
+            let phi = self
+                .network
+                .firing_strengths(s.error_mm, s.error_rate_mm_per_s);
+            let rule = self.weight_rule(muscle);
+            let unit = &mut self.state.muscles[muscle];
+            let alpha = activation(&unit.weights, &phi);
+            let r_e = gains.error_critic(&s, unit.error_integral_mm_s);
+            let phi_norm2: f64 = phi.iter().map(|p| p * p).sum();
+            let g = rule.step_displacement(r_e, alpha, s.error_mm, phi_norm2, h_s);
+            for (w, p) in unit.weights.iter_mut().zip(&phi) {
+                *w += g * p;
+            }
+            project_unit(&mut unit.weights);
+            unit.error_integral_mm_s += s.error_mm * h_s;
+        }
+        Ok(())
+    }
+
+    fn reset(&mut self) {
+        self.state = NeuroFuzzyState::initial(self.params.rule_count());
+    }
+}
