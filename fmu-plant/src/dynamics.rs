@@ -1,0 +1,461 @@
+//! Time integration: the generalised-α method (Chung & Hulbert 1993) with Newton iterations on
+//! the full tangent (beam material + geometric, muscle stiffness and damping, Rayleigh damping,
+//! lumped mass), a banded LU with partial pivoting, and automatic sub-stepping.
+//!
+//! Equation of motion at the α-points (displacement-interpolated form):
+//! `M a_{n+1-αm} + C0 v_{n+1-αf} = f_ext(t_{n+1-αf}) + f_muscle(u_{n+1-αf}, v_{n+1-αf}) - f_int(u_{n+1-αf})`
+//! with Newmark updates for u, v, a. ρ∞ = 1 gives the non-dissipative trapezoidal rule.
+//!
+//! Newton reuses work: the factorised iteration matrix is kept (in the plant's workspace) across
+//! iterations and steps and refreshed only when the residual stops contracting fast (modified
+//! Newton with automatic refresh); convergence is always judged on the true residual.
+
+use serde::{Deserialize, Serialize};
+
+use crate::banded::BandMatrix;
+use crate::error::PlantError;
+use crate::names::{MUSCLE_NAMES, N_LEVELS, N_MUSCLES, NODE_NAMES};
+use crate::plant::{HALF_BANDWIDTH, Plant, TangentRequest};
+
+/// Coefficients of the generalised-α method for a given ρ∞.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GeneralisedAlpha {
+    /// α_m = (2ρ∞ - 1)/(ρ∞ + 1).
+    pub alpha_m: f64,
+    /// α_f = ρ∞/(ρ∞ + 1).
+    pub alpha_f: f64,
+    /// γ = 1/2 - α_m + α_f.
+    pub gamma: f64,
+    /// β = (1 - α_m + α_f)²/4.
+    pub beta: f64,
+}
+
+impl GeneralisedAlpha {
+    /// The second-order accurate, unconditionally stable set for spectral radius `rho_inf`.
+    pub fn new(rho_inf: f64) -> Self {
+        let alpha_m = (2.0 * rho_inf - 1.0) / (rho_inf + 1.0);
+        let alpha_f = rho_inf / (rho_inf + 1.0);
+        let gamma = 0.5 - alpha_m + alpha_f;
+        let beta = 0.25 * (1.0 - alpha_m + alpha_f).powi(2);
+        GeneralisedAlpha {
+            alpha_m,
+            alpha_f,
+            gamma,
+            beta,
+        }
+    }
+}
+
+/// The complete simulation state: a plain value that can be cloned, compared and serialised
+/// (the FMU saves and restores it).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlantState {
+    /// Simulated time (s).
+    pub time_s: f64,
+    /// Nodal displacements from the reference shape, n_dofs entries (u_x, u_z in mm, θ in rad).
+    pub displacement: Vec<f64>,
+    /// Nodal velocities (mm/s, rad/s).
+    pub velocity: Vec<f64>,
+    /// Nodal accelerations (mm/s², rad/s²), the integrator's a_n.
+    pub acceleration: Vec<f64>,
+    /// Whether the clamping of each muscle's activation to [0, 1] has been reported already.
+    pub clamp_reported: [bool; N_MUSCLES],
+}
+
+/// Inputs held constant over one `advance` call.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct PlantInputs {
+    /// Muscle activations α in [`MUSCLE_NAMES`] order; NaN is rejected, values outside [0, 1]
+    /// are clamped (and reported once per muscle).
+    pub activation: [f64; N_MUSCLES],
+    /// Extra load at L1..L5 (N, -X direction, added to the ramped gravity load; perturbations).
+    pub extra_load_n: [f64; N_LEVELS],
+}
+
+/// What one `advance` call did.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct StepReport {
+    /// Number of internal sub-steps taken.
+    pub substeps: usize,
+    /// Total Newton iterations (linear solves) over all sub-steps.
+    pub newton_iterations: usize,
+    /// Warnings, e.g. the first clamping of a muscle's activation.
+    pub warnings: Vec<String>,
+}
+
+/// Preallocated scratch storage of the integrator (one per plant, behind its mutex).
+#[derive(Debug, Clone)]
+pub(crate) struct Workspace {
+    un: Vec<f64>,
+    vn: Vec<f64>,
+    an: Vec<f64>,
+    u: Vec<f64>,
+    v: Vec<f64>,
+    a: Vec<f64>,
+    ua: Vec<f64>,
+    va: Vec<f64>,
+    r: Vec<f64>,
+    cv: Vec<f64>,
+    jac: BandMatrix,
+    /// Sub-step size the held factorisation was built for (0 = none).
+    jac_h: f64,
+}
+
+impl Workspace {
+    pub(crate) fn new(n: usize) -> Self {
+        Workspace {
+            un: vec![0.0; n],
+            vn: vec![0.0; n],
+            an: vec![0.0; n],
+            u: vec![0.0; n],
+            v: vec![0.0; n],
+            a: vec![0.0; n],
+            ua: vec![0.0; n],
+            va: vec![0.0; n],
+            r: vec![0.0; n],
+            cv: vec![0.0; n],
+            jac: BandMatrix::new(n, HALF_BANDWIDTH, HALF_BANDWIDTH),
+            jac_h: 0.0,
+        }
+    }
+}
+
+/// Why a sub-step failed (internal).
+enum StepFailure {
+    Newton { residual: f64 },
+    Unstable { level: usize, deflection: f64 },
+}
+
+fn inf_norm(x: &[f64]) -> f64 {
+    x.iter().fold(0.0f64, |m, v| m.max(v.abs()))
+}
+
+impl Plant {
+    /// The state at rest in the stress-free reference (Table 2) shape at t = 0.
+    pub fn initial_state(&self) -> PlantState {
+        let n = self.n_dofs();
+        PlantState {
+            time_s: 0.0,
+            displacement: vec![0.0; n],
+            velocity: vec![0.0; n],
+            acceleration: vec![0.0; n],
+            clamp_reported: [false; N_MUSCLES],
+        }
+    }
+
+    /// Checks a state's shape and values.
+    fn check_state(&self, state: &PlantState) -> Result<(), PlantError> {
+        let n = self.n_dofs();
+        for (name, v) in [
+            ("state.displacement", &state.displacement),
+            ("state.velocity", &state.velocity),
+            ("state.acceleration", &state.acceleration),
+        ] {
+            if v.len() != n {
+                return Err(PlantError::invalid_input(
+                    &format!("{name}.len()"),
+                    v.len(),
+                    &format!("n_dofs = {n} for this plant"),
+                ));
+            }
+            if let Some(x) = v.iter().find(|x| !x.is_finite()) {
+                return Err(PlantError::invalid_input(name, x, "finite entries"));
+            }
+        }
+        if !state.time_s.is_finite() {
+            return Err(PlantError::invalid_input(
+                "state.time_s",
+                state.time_s,
+                "a finite time",
+            ));
+        }
+        Ok(())
+    }
+
+    /// Activations clamped to [0, 1]; NaN is an error. Returns the clamped values and which
+    /// muscles were clamped.
+    pub(crate) fn clamp_activations(
+        inputs: &PlantInputs,
+    ) -> Result<([f64; N_MUSCLES], [bool; N_MUSCLES]), PlantError> {
+        let mut act = [0.0; N_MUSCLES];
+        let mut clamped = [false; N_MUSCLES];
+        for m in 0..N_MUSCLES {
+            let a = inputs.activation[m];
+            if a.is_nan() {
+                return Err(PlantError::invalid_input(
+                    &format!("activation[{m}] ({})", MUSCLE_NAMES[m]),
+                    a,
+                    "a number in [0, 1] (values outside are clamped)",
+                ));
+            }
+            act[m] = a.clamp(0.0, 1.0);
+            clamped[m] = act[m] != a;
+        }
+        Ok((act, clamped))
+    }
+
+    /// Advances `state` by `h_s` seconds with `inputs` held constant, in internal sub-steps of at
+    /// most `max_substep_s`, halved on Newton failure down to `min_substep_s`. On error the state
+    /// is left unchanged. Errors: `InvalidInput` (NaN activation or load, bad step size or state),
+    /// `Unstable` (a vertebra node's lateral deflection beyond the bound), `NewtonFailed`.
+    pub fn advance(
+        &self,
+        state: &mut PlantState,
+        inputs: &PlantInputs,
+        h_s: f64,
+    ) -> Result<StepReport, PlantError> {
+        if !(h_s.is_finite() && h_s >= 0.0) {
+            return Err(PlantError::invalid_input(
+                "h_s",
+                h_s,
+                "a finite step size >= 0 s",
+            ));
+        }
+        for (i, &p) in inputs.extra_load_n.iter().enumerate() {
+            if !p.is_finite() {
+                return Err(PlantError::invalid_input(
+                    &format!("extra_load_n[{i}] ({})", NODE_NAMES[i]),
+                    p,
+                    "a finite load (N)",
+                ));
+            }
+        }
+        let (act, clamped) = Self::clamp_activations(inputs)?;
+        self.check_state(state)?;
+        let mut report = StepReport::default();
+        for m in 0..N_MUSCLES {
+            if clamped[m] && !state.clamp_reported[m] {
+                report.warnings.push(format!(
+                    "activation of {} = {} clamped to [0, 1] (reported once)",
+                    MUSCLE_NAMES[m], inputs.activation[m]
+                ));
+            }
+        }
+        if h_s == 0.0 {
+            for m in 0..N_MUSCLES {
+                state.clamp_reported[m] |= clamped[m];
+            }
+            return Ok(report);
+        }
+        let mut guard;
+        let mut local;
+        let ws: &mut Workspace = match self.workspace.try_lock() {
+            Ok(g) => {
+                guard = g;
+                &mut guard
+            }
+            Err(_) => {
+                // Another thread is stepping with this plant: use a private workspace.
+                local = Workspace::new(self.n_dofs());
+                &mut local
+            }
+        };
+        ws.un.copy_from_slice(&state.displacement);
+        ws.vn.copy_from_slice(&state.velocity);
+        ws.an.copy_from_slice(&state.acceleration);
+        let p = &self.params;
+        let n_sub = (h_s / p.max_substep_s - 1e-9).ceil().max(1.0);
+        let dt_nom = h_s / n_sub;
+        let t_end = state.time_s + h_s;
+        let mut t = state.time_s;
+        let mut dt = dt_nom;
+        loop {
+            let remaining = t_end - t;
+            if remaining <= 1e-12 * dt_nom {
+                break;
+            }
+            let mut dt_try = dt.min(remaining);
+            if remaining - dt_try < 1e-9 * dt_nom {
+                dt_try = remaining;
+            }
+            match self.substep(ws, &act, &inputs.extra_load_n, t, dt_try, &mut report) {
+                Ok(()) => {
+                    t += dt_try;
+                    report.substeps += 1;
+                    std::mem::swap(&mut ws.un, &mut ws.u);
+                    std::mem::swap(&mut ws.vn, &mut ws.v);
+                    std::mem::swap(&mut ws.an, &mut ws.a);
+                    if dt < dt_nom {
+                        dt = (2.0 * dt).min(dt_nom);
+                    }
+                }
+                Err(StepFailure::Unstable { level, deflection }) => {
+                    ws.jac_h = 0.0;
+                    return Err(PlantError::Unstable {
+                        time_s: t + dt_try,
+                        node: NODE_NAMES[level].to_string(),
+                        deflection_mm: deflection,
+                    });
+                }
+                Err(StepFailure::Newton { residual }) => {
+                    ws.jac_h = 0.0;
+                    let half = 0.5 * dt_try;
+                    if half < p.min_substep_s {
+                        return Err(PlantError::NewtonFailed {
+                            time_s: t,
+                            substep_s: dt_try,
+                            residual_n: residual,
+                        });
+                    }
+                    dt = half;
+                }
+            }
+        }
+        state.displacement.copy_from_slice(&ws.un);
+        state.velocity.copy_from_slice(&ws.vn);
+        state.acceleration.copy_from_slice(&ws.an);
+        state.time_s = t_end;
+        for m in 0..N_MUSCLES {
+            state.clamp_reported[m] |= clamped[m];
+        }
+        Ok(report)
+    }
+
+    /// One generalised-α step of size `h` from (ws.un, ws.vn, ws.an) at time `t` into
+    /// (ws.u, ws.v, ws.a).
+    fn substep(
+        &self,
+        ws: &mut Workspace,
+        act: &[f64; N_MUSCLES],
+        extra: &[f64; N_LEVELS],
+        t: f64,
+        h: f64,
+        report: &mut StepReport,
+    ) -> Result<(), StepFailure> {
+        let GeneralisedAlpha {
+            alpha_f: af,
+            gamma: g,
+            beta: b,
+            ..
+        } = self.integrator;
+        let n = self.n_dofs();
+        let p = &self.params;
+        let t_alpha = t + (1.0 - af) * h;
+        let bh2 = b * h * h;
+        // Predictor: same acceleration.
+        for i in 0..n {
+            ws.u[i] = ws.un[i] + h * ws.vn[i] + 0.5 * h * h * ws.an[i];
+        }
+        let max_mass = self.mass.iter().fold(0.0f64, |m, &x| m.max(x));
+        let ref_force: f64 = p.loads_n.iter().map(|x| x.abs()).sum::<f64>()
+            + extra.iter().map(|x| x.abs()).sum::<f64>()
+            + N_MUSCLES as f64 * p.f_max_n;
+        let mut prev_norm = f64::INFINITY;
+        let mut stale_iters = 0usize;
+        for _ in 0..p.max_newton_iterations {
+            // Kinematics of the iterate and α-point quantities.
+            for i in 0..n {
+                ws.a[i] = (ws.u[i] - ws.un[i] - h * ws.vn[i]) / bh2 - (0.5 / b - 1.0) * ws.an[i];
+                ws.v[i] = ws.vn[i] + h * ((1.0 - g) * ws.an[i] + g * ws.a[i]);
+                ws.ua[i] = (1.0 - af) * ws.u[i] + af * ws.un[i];
+                ws.va[i] = (1.0 - af) * ws.v[i] + af * ws.vn[i];
+            }
+            let refresh = ws.jac_h != h || stale_iters >= 6;
+            self.residual(ws, act, extra, t_alpha, refresh, h);
+            let norm = inf_norm(&ws.r);
+            if !norm.is_finite() {
+                return Err(StepFailure::Newton { residual: norm });
+            }
+            let tol = p.newton_tolerance_n
+                + 1e-14 * max_mass / bh2 * (1.0 + inf_norm(&ws.u))
+                + 1e-13 * ref_force;
+            if norm <= tol {
+                return self.check_deflection(ws);
+            }
+            if !refresh && norm > 0.25 * prev_norm {
+                // Stale matrix contracting too slowly: rebuild at this iterate.
+                self.residual(ws, act, extra, t_alpha, true, h);
+                stale_iters = 0;
+            } else if !refresh {
+                stale_iters += 1;
+            } else {
+                stale_iters = 0;
+            }
+            if ws.jac_h != h {
+                return Err(StepFailure::Newton { residual: norm });
+            }
+            prev_norm = norm;
+            ws.jac.solve(&mut ws.r);
+            report.newton_iterations += 1;
+            for i in 0..n {
+                ws.u[i] += ws.r[i];
+            }
+        }
+        // Final check after the last update.
+        let norm = inf_norm(&ws.r);
+        Err(StepFailure::Newton { residual: norm })
+    }
+
+    /// Dynamic residual R = f_net(uα, vα) - C0 vα - M aα into ws.r; with `tangent`, also the
+    /// factorised iteration matrix -∂R/∂u_{n+1} into ws.jac (ws.jac_h = h on success, 0 if
+    /// singular).
+    fn residual(
+        &self,
+        ws: &mut Workspace,
+        act: &[f64; N_MUSCLES],
+        extra: &[f64; N_LEVELS],
+        t_alpha: f64,
+        tangent: bool,
+        h: f64,
+    ) {
+        let GeneralisedAlpha {
+            alpha_m: am,
+            alpha_f: af,
+            gamma: g,
+            beta: b,
+        } = self.integrator;
+        let n = self.n_dofs();
+        if tangent {
+            ws.jac.clear();
+            let kc = 1.0 - af;
+            let cc = (1.0 - af) * g / (b * h);
+            let mc = (1.0 - am) / (b * h * h);
+            self.assemble(
+                &ws.ua,
+                Some(&ws.va),
+                act,
+                t_alpha,
+                extra,
+                &mut ws.r,
+                Some(TangentRequest {
+                    sink: &mut ws.jac,
+                    stiffness_scale: kc,
+                    damping_scale: cc,
+                }),
+            );
+            ws.jac.add_scaled(cc, &self.damping0);
+            for i in 0..n {
+                ws.jac.add(i, i, mc * self.mass[i]);
+            }
+            ws.jac_h = if ws.jac.factor() { h } else { 0.0 };
+        } else {
+            self.assemble::<BandMatrix>(&ws.ua, Some(&ws.va), act, t_alpha, extra, &mut ws.r, None);
+        }
+        self.damping0.mul_vec(&ws.va, &mut ws.cv);
+        for i in 0..n {
+            let a_alpha = (1.0 - am) * ws.a[i] + am * ws.an[i];
+            ws.r[i] -= ws.cv[i] + self.mass[i] * a_alpha;
+        }
+    }
+
+    /// The instability check on the converged (ws.u) state.
+    fn check_deflection(&self, ws: &Workspace) -> Result<(), StepFailure> {
+        let mut worst = (0usize, 0.0f64);
+        for level in 0..N_LEVELS {
+            let dz = ws.u[self.vertebra_dof[level] + 1];
+            if dz.abs() > worst.1.abs() {
+                worst = (level, dz);
+            }
+        }
+        if worst.1.abs() > self.params.lateral_deflection_bound_mm {
+            return Err(StepFailure::Unstable {
+                level: worst.0,
+                deflection: worst.1,
+            });
+        }
+        if ws.u.iter().chain(&ws.v).any(|x| !x.is_finite()) {
+            return Err(StepFailure::Newton { residual: f64::NAN });
+        }
+        Ok(())
+    }
+}

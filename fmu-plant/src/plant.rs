@@ -1,0 +1,425 @@
+//! The plant model: mesh, elements, muscles, loads, mass and damping built once from the
+//! parameters, and the assembly of forces and tangents that statics and dynamics share.
+
+use std::sync::Mutex;
+
+use nalgebra::DMatrix;
+
+use crate::banded::BandMatrix;
+use crate::beam::{BeamElement, Section};
+use crate::dynamics::{GeneralisedAlpha, Workspace};
+use crate::error::PlantError;
+use crate::mesh::Mesh;
+use crate::muscle::Muscle;
+use crate::names::{N_LEVELS, N_MUSCLES, muscle_level, muscle_side};
+use crate::params::PlantParams;
+
+/// Half-bandwidth of every tangent of the column (3 dofs per node, 2-node elements).
+pub const HALF_BANDWIDTH: usize = 5;
+
+/// The immutable model built from [`PlantParams`]: mesh, elements, muscles, lumped mass and
+/// Rayleigh damping. Time stepping ([`Plant::advance`]) keeps its scratch storage inside, behind a
+/// mutex, so a `Plant` can be shared by reference; the simulation state lives in
+/// [`crate::PlantState`].
+#[derive(Debug)]
+pub struct Plant {
+    pub(crate) params: PlantParams,
+    pub(crate) mesh: Mesh,
+    pub(crate) section: Section,
+    pub(crate) elements: Vec<BeamElement>,
+    pub(crate) muscles: [Muscle; N_MUSCLES],
+    /// Dof index of u_x of each muscle's insertion node (u_z is the next one).
+    pub(crate) muscle_dof: [usize; N_MUSCLES],
+    /// Dof index of u_x of each vertebra node, level 0 = L1.
+    pub(crate) vertebra_dof: [usize; N_LEVELS],
+    /// Lumped (diagonal) mass, one entry per free dof (t, t·mm² on rotations).
+    pub(crate) mass: Vec<f64>,
+    /// Linear stiffness in the reference shape (banded), K0.
+    pub(crate) stiffness0: BandMatrix,
+    /// Rayleigh damping C0 = α M + β K0 (banded).
+    pub(crate) damping0: BandMatrix,
+    pub(crate) integrator: GeneralisedAlpha,
+    pub(crate) workspace: Mutex<Workspace>,
+}
+
+impl Clone for Plant {
+    fn clone(&self) -> Self {
+        Plant {
+            params: self.params.clone(),
+            mesh: self.mesh.clone(),
+            section: self.section,
+            elements: self.elements.clone(),
+            muscles: self.muscles,
+            muscle_dof: self.muscle_dof,
+            vertebra_dof: self.vertebra_dof,
+            mass: self.mass.clone(),
+            stiffness0: self.stiffness0.clone(),
+            damping0: self.damping0.clone(),
+            integrator: self.integrator,
+            workspace: Mutex::new(Workspace::new(self.mesh.n_dofs())),
+        }
+    }
+}
+
+/// Where assembly writes a tangent: a band matrix or a dense matrix.
+pub(crate) trait TangentSink {
+    fn add_entry(&mut self, i: usize, j: usize, v: f64);
+}
+
+impl TangentSink for BandMatrix {
+    #[inline]
+    fn add_entry(&mut self, i: usize, j: usize, v: f64) {
+        self.add(i, j, v);
+    }
+}
+
+impl TangentSink for DMatrix<f64> {
+    #[inline]
+    fn add_entry(&mut self, i: usize, j: usize, v: f64) {
+        self[(i, j)] += v;
+    }
+}
+
+/// A tangent to assemble: `stiffness_scale · (K_int + K_muscle) + damping_scale · C_muscle`.
+pub(crate) struct TangentRequest<'a, S: TangentSink> {
+    pub sink: &'a mut S,
+    pub stiffness_scale: f64,
+    pub damping_scale: f64,
+}
+
+impl Plant {
+    /// Builds the model from validated parameters.
+    pub fn new(params: PlantParams) -> Result<Self, PlantError> {
+        params.validate()?;
+        let mesh = Mesh::new(&params);
+        let section = Section::from_params(&params);
+        let elements: Vec<BeamElement> = mesh
+            .nodes
+            .windows(2)
+            .map(|w| BeamElement::new(w[0], w[1], &section))
+            .collect();
+        let n = mesh.n_dofs();
+        let mut vertebra_dof = [0usize; N_LEVELS];
+        for (level, d) in vertebra_dof.iter_mut().enumerate() {
+            *d = mesh.dof(mesh.vertebra_node(level), 0).unwrap_or(0);
+        }
+        let d = params.origin_distance_mm;
+        let mut muscles = [Muscle::new([0.0, -d], [1.0, 0.0], 0.0, false); N_MUSCLES];
+        let mut muscle_dof = [0usize; N_MUSCLES];
+        for m in 0..N_MUSCLES {
+            let level = muscle_level(m);
+            let origin = [0.0, if muscle_side(m) == 0 { -d } else { d }];
+            let node = mesh.nodes[mesh.vertebra_node(level)];
+            muscles[m] = Muscle::new(origin, node, params.f_max_n, params.passive_force);
+            muscle_dof[m] = vertebra_dof[level];
+            if muscles[m].rest_length_mm < 1e-6 {
+                return Err(PlantError::invalid_parameter(
+                    "origin_distance_mm",
+                    d,
+                    "a value that keeps every muscle origin away from its insertion node",
+                ));
+            }
+        }
+        // Lumped mass: half of each element's ρAL to each end node (translations), ρIL/2 rotary
+        // inertia (the section's own), plus the vertebra masses m and m r² at the vertebra nodes.
+        let mut mass = vec![0.0; n];
+        let rho = params.density_t_per_mm3;
+        for (e, el) in elements.iter().enumerate() {
+            let mt = 0.5 * rho * params.area_mm2 * el.length_mm;
+            let mr = 0.5 * rho * params.second_moment_mm4 * el.length_mm;
+            for node in [e, e + 1] {
+                if let Some(b) = mesh.dof(node, 0) {
+                    mass[b] += mt;
+                    mass[b + 1] += mt;
+                    mass[b + 2] += mr;
+                }
+            }
+        }
+        let r2 = params.vertebra_radius_of_gyration_mm.powi(2);
+        for &b in &vertebra_dof {
+            mass[b] += params.vertebra_mass_t;
+            mass[b + 1] += params.vertebra_mass_t;
+            mass[b + 2] += params.vertebra_mass_t * r2;
+        }
+        let mut plant = Plant {
+            integrator: GeneralisedAlpha::new(params.rho_infinity),
+            params,
+            mesh,
+            section,
+            elements,
+            muscles,
+            muscle_dof,
+            vertebra_dof,
+            mass,
+            stiffness0: BandMatrix::new(n, HALF_BANDWIDTH, HALF_BANDWIDTH),
+            damping0: BandMatrix::new(n, HALF_BANDWIDTH, HALF_BANDWIDTH),
+            workspace: Mutex::new(Workspace::new(n)),
+        };
+        let zero = vec![0.0; n];
+        let mut k0 = BandMatrix::new(n, HALF_BANDWIDTH, HALF_BANDWIDTH);
+        let mut fint = vec![0.0; n];
+        plant.beam_assemble(&zero, &mut fint, Some((&mut k0, 1.0)));
+        let mut c0 = BandMatrix::new(n, HALF_BANDWIDTH, HALF_BANDWIDTH);
+        c0.add_scaled(plant.params.rayleigh_beta_s, &k0);
+        for i in 0..n {
+            c0.add(i, i, plant.params.rayleigh_alpha_per_s * plant.mass[i]);
+        }
+        plant.stiffness0 = k0;
+        plant.damping0 = c0;
+        Ok(plant)
+    }
+
+    /// The parameters the plant was built from.
+    pub fn params(&self) -> &PlantParams {
+        &self.params
+    }
+
+    /// The mesh (node coordinates, elements per segment).
+    pub fn mesh(&self) -> &Mesh {
+        &self.mesh
+    }
+
+    /// The section constants (EA, EI, κGA).
+    pub fn section(&self) -> &Section {
+        &self.section
+    }
+
+    /// The beam elements, bottom (S1) to top (L1).
+    pub fn elements(&self) -> &[BeamElement] {
+        &self.elements
+    }
+
+    /// The ten muscles in [`crate::names::MUSCLE_NAMES`] order.
+    pub fn muscles(&self) -> &[Muscle; N_MUSCLES] {
+        &self.muscles
+    }
+
+    /// The lumped (diagonal) mass, one entry per free dof (t on translations, t·mm² on rotations).
+    pub fn lumped_mass(&self) -> &[f64] {
+        &self.mass
+    }
+
+    /// Number of free dofs (3 per mesh node, S1 clamped).
+    pub fn n_dofs(&self) -> usize {
+        self.mesh.n_dofs()
+    }
+
+    /// Dof indices (u_x, u_z, θ) of vertebra node L(level+1), level 0 = L1.
+    pub fn vertebra_dofs(&self, level: usize) -> [usize; 3] {
+        let b = self.vertebra_dof[level];
+        [b, b + 1, b + 2]
+    }
+
+    /// Reference (X, Z) of vertebra node L(level+1) (mm), Table 2 by default.
+    pub fn reference_position_mm(&self, level: usize) -> [f64; 2] {
+        self.mesh.nodes[self.mesh.vertebra_node(level)]
+    }
+
+    /// Origin (X, Z) of muscle `muscle` on the pelvis (mm): (0, -D) left, (0, +D) right.
+    pub fn muscle_origin_mm(&self, muscle: usize) -> [f64; 2] {
+        self.muscles[muscle].origin_mm
+    }
+
+    /// Rest length l0 of muscle `muscle` = its length in the initial geometry (mm).
+    pub fn muscle_rest_length_mm(&self, muscle: usize) -> f64 {
+        self.muscles[muscle].rest_length_mm
+    }
+
+    /// Gravity load factor at time `t` (s): t / ramp_time clamped to [0, 1] (1 if no ramp).
+    pub fn load_factor(&self, time_s: f64) -> f64 {
+        let tr = self.params.ramp_time_s;
+        if tr <= 0.0 {
+            1.0
+        } else {
+            (time_s / tr).clamp(0.0, 1.0)
+        }
+    }
+
+    /// The element displacements `[u1, w1, θ1, u2, w2, θ2]` of element `e` from global `u`.
+    #[inline]
+    pub(crate) fn element_dofs(&self, e: usize, u: &[f64]) -> [f64; 6] {
+        let mut d = [0.0; 6];
+        if e > 0 {
+            let b = 3 * (e - 1);
+            d[..3].copy_from_slice(&u[b..b + 3]);
+        }
+        let b = 3 * e;
+        d[3..].copy_from_slice(&u[b..b + 3]);
+        d
+    }
+
+    /// Adds the beam internal force to `f_int` (which is first zeroed) and, if asked,
+    /// `scale · K_int` to a tangent.
+    pub(crate) fn beam_assemble<S: TangentSink>(
+        &self,
+        u: &[f64],
+        f_int: &mut [f64],
+        mut tangent: Option<(&mut S, f64)>,
+    ) {
+        f_int.iter_mut().for_each(|x| *x = 0.0);
+        for (e, el) in self.elements.iter().enumerate() {
+            let d = self.element_dofs(e, u);
+            // Local dof j of the element maps to global dof (base + j), skipping S1's three.
+            let base = 3 * e; // global index of local dof 0 plus 3
+            let lo = if e == 0 { 3 } else { 0 };
+            match tangent.as_mut() {
+                Some((sink, scale)) => {
+                    let (f, k) = el.force_and_tangent(&d);
+                    for i in lo..6 {
+                        f_int[base + i - 3] += f[i];
+                        for j in lo..6 {
+                            sink.add_entry(base + i - 3, base + j - 3, *scale * k[i][j]);
+                        }
+                    }
+                }
+                None => {
+                    let f = el.force(&d);
+                    for i in lo..6 {
+                        f_int[base + i - 3] += f[i];
+                    }
+                }
+            }
+        }
+    }
+
+    /// Net applied-minus-internal force `f_ext(t) + f_muscle(u, v, α) - f_int(u)` into `f_net`,
+    /// and optionally the tangent `ks (K_int + K_muscle) + cs C_muscle` with K = -∂f/∂u,
+    /// C = -∂f/∂v. `v = None` means at rest. Activations must already be clamped to [0, 1].
+    pub(crate) fn assemble<S: TangentSink>(
+        &self,
+        u: &[f64],
+        v: Option<&[f64]>,
+        activation: &[f64; N_MUSCLES],
+        time_s: f64,
+        extra_load_n: &[f64; N_LEVELS],
+        f_net: &mut [f64],
+        tangent: Option<TangentRequest<'_, S>>,
+    ) {
+        let (mut sink, ks, cs) = match tangent {
+            Some(t) => (Some(t.sink), t.stiffness_scale, t.damping_scale),
+            None => (None, 0.0, 0.0),
+        };
+        match sink.as_mut() {
+            Some(s) => self.beam_assemble(u, f_net, Some((&mut **s, ks))),
+            None => self.beam_assemble::<S>(u, f_net, None),
+        }
+        f_net.iter_mut().for_each(|x| *x = -*x);
+        let lf = self.load_factor(time_s);
+        for level in 0..N_LEVELS {
+            let b = self.vertebra_dof[level];
+            f_net[b] -= lf * self.params.loads_n[level] + extra_load_n[level];
+        }
+        for (m, muscle) in self.muscles.iter().enumerate() {
+            let b = self.muscle_dof[m];
+            let level = muscle_level(m);
+            let x0 = self.reference_position_mm(level);
+            let x = [x0[0] + u[b], x0[1] + u[b + 1]];
+            let vel = match v {
+                Some(v) => [v[b], v[b + 1]],
+                None => [0.0, 0.0],
+            };
+            let alpha = activation[m];
+            if alpha == 0.0 && !muscle.passive {
+                continue;
+            }
+            let r = muscle.response(x, vel, alpha);
+            f_net[b] += r.force_n[0];
+            f_net[b + 1] += r.force_n[1];
+            if let Some(s) = sink.as_mut() {
+                for i in 0..2 {
+                    for j in 0..2 {
+                        s.add_entry(b + i, b + j, ks * r.stiffness[i][j] + cs * r.damping[i][j]);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Beam internal force vector (n_dofs, N and N·mm) and consistent tangent K_int = ∂f_int/∂u
+    /// (dense n×n, symmetric) at nodal displacements `u` (mm, rad); no muscles, no loads.
+    pub fn beam_internal_force_and_tangent(&self, u: &[f64]) -> (Vec<f64>, DMatrix<f64>) {
+        let n = self.n_dofs();
+        assert_eq!(u.len(), n, "u must have n_dofs entries");
+        let mut f = vec![0.0; n];
+        let mut k = DMatrix::zeros(n, n);
+        self.beam_assemble(u, &mut f, Some((&mut k, 1.0)));
+        (f, k)
+    }
+
+    /// Full static residual `r = f_ext(t) + f_muscle(u, v = 0, α) - f_int(u)` (N, N·mm) and its
+    /// Jacobian `dr/du = -(K_int + K_muscle)` (dense n×n; note the sign: the tangent *stiffness*
+    /// is its negative). Activations are clamped to [0, 1]; NaN activations count as 0.
+    /// `time_s` sets the load ramp (use ≥ ramp_time for the full loads).
+    pub fn static_residual_and_tangent(
+        &self,
+        u: &[f64],
+        activations: &[f64; N_MUSCLES],
+        time_s: f64,
+    ) -> (Vec<f64>, DMatrix<f64>) {
+        let n = self.n_dofs();
+        assert_eq!(u.len(), n, "u must have n_dofs entries");
+        let mut act = [0.0; N_MUSCLES];
+        for (a, &b) in act.iter_mut().zip(activations) {
+            *a = if b.is_nan() { 0.0 } else { b.clamp(0.0, 1.0) };
+        }
+        let mut r = vec![0.0; n];
+        let mut k = DMatrix::zeros(n, n);
+        self.assemble(
+            u,
+            None,
+            &act,
+            time_s,
+            &[0.0; N_LEVELS],
+            &mut r,
+            Some(TangentRequest {
+                sink: &mut k,
+                stiffness_scale: 1.0,
+                damping_scale: 0.0,
+            }),
+        );
+        (r, -k)
+    }
+
+    /// Static residual only (see [`Plant::static_residual_and_tangent`]), with extra loads.
+    pub fn static_residual(
+        &self,
+        u: &[f64],
+        activations: &[f64; N_MUSCLES],
+        time_s: f64,
+        extra_load_n: &[f64; N_LEVELS],
+    ) -> Vec<f64> {
+        let n = self.n_dofs();
+        assert_eq!(u.len(), n, "u must have n_dofs entries");
+        let mut act = [0.0; N_MUSCLES];
+        for (a, &b) in act.iter_mut().zip(activations) {
+            *a = if b.is_nan() { 0.0 } else { b.clamp(0.0, 1.0) };
+        }
+        let mut r = vec![0.0; n];
+        self.assemble::<DMatrix<f64>>(u, None, &act, time_s, extra_load_n, &mut r, None);
+        r
+    }
+
+    /// Total strain energy of the beam at `u` (N·mm).
+    pub fn strain_energy_nmm(&self, u: &[f64]) -> f64 {
+        self.elements
+            .iter()
+            .enumerate()
+            .map(|(e, el)| el.strain_energy(&self.element_dofs(e, u)))
+            .sum()
+    }
+
+    /// Kinetic energy ½ vᵀ M v with the lumped mass (N·mm).
+    pub fn kinetic_energy_nmm(&self, v: &[f64]) -> f64 {
+        0.5 * v
+            .iter()
+            .zip(&self.mass)
+            .map(|(v, m)| m * v * v)
+            .sum::<f64>()
+    }
+
+    /// The linear stiffness K0 in the reference shape, dense (for eigen-analyses and tests).
+    pub fn reference_stiffness(&self) -> DMatrix<f64> {
+        let n = self.n_dofs();
+        DMatrix::from_fn(n, n, |i, j| self.stiffness0.get(i, j))
+    }
+}
