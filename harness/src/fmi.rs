@@ -1,1 +1,34 @@
-//! Loading FMI 2.0 co-simulation FMUs: archive extraction, modelDescription parsing, binary loading.
+//! Loading FMI 2.0 co-simulation FMUs: archive extraction, modelDescription parsing, binary loading,
+//! and a safe API over the instance.
+//!
+//! ```no_run
+//! use std::sync::Arc;
+//! use harness::fmi::{Fmu, StderrSink};
+//! let fmu = Fmu::load("dist/SpinePlant.fmu".as_ref())?;
+//! let mut plant = fmu.instantiate("plant", Arc::new(StderrSink::default()), false)?;
+//! plant.setup_experiment(None, 0.0, Some(20.0))?;
+//! plant.enter_initialization_mode()?;
+//! plant.exit_initialization_mode()?;
+//! let status = plant.do_step(0.0, 0.001, true);
+//! # Ok::<(), harness::fmi::FmiError>(())
+//! ```
+
+pub mod archive;
+pub mod binary;
+mod error;
+mod fmu;
+mod instance;
+pub mod logger;
+pub mod model_description;
+mod status;
+pub(crate) mod xml;
+
+pub use error::{FmiError, InvalidAttribute};
+pub(crate) use fmu::FmuInner;
+pub use fmu::{Fmu, PLATFORM, file_uri};
+pub use instance::{FmuState, Instance};
+pub use logger::{CollectingSink, LogMessage, LogSink, NullSink, StderrSink};
+pub use model_description::{
+    Causality, Initial, ModelDescription, ScalarVariable, Value, Variability, VariableType,
+};
+pub use status::Status;

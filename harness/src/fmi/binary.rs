@@ -1,0 +1,147 @@
+//! The FMU's shared library: the FMI 2.0 C types and every function a co-simulation FMU must
+//! export, resolved once at load time with libloading.
+
+use std::ffi::{c_char, c_int, c_uint, c_void};
+use std::path::{Path, PathBuf};
+
+use super::FmiError;
+
+/// `fmi2Component`: the FMU's instance handle.
+pub type Component = *mut c_void;
+/// `fmi2FMUstate`: an opaque saved state.
+pub type FmuStatePtr = *mut c_void;
+/// `fmi2ValueReference`.
+pub type ValueReference = c_uint;
+/// `fmi2Boolean` (0 or 1).
+pub type Fmi2Boolean = c_int;
+/// `fmi2Status` as returned over the C boundary.
+pub type RawStatus = c_int;
+
+/// `fmi2CallbackLogger`: variadic, printf-style.
+pub type LoggerFn =
+    unsafe extern "C" fn(*mut c_void, *const c_char, RawStatus, *const c_char, *const c_char, ...);
+
+/// `fmi2CallbackFunctions`, passed to fmi2Instantiate.
+#[repr(C)]
+pub struct CallbackFunctions {
+    /// Receives the FMU's log messages.
+    pub logger: Option<LoggerFn>,
+    /// calloc-like allocator.
+    pub allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
+    /// free-like deallocator.
+    pub free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
+    /// Asynchronous step completion (unused: NULL).
+    pub step_finished: Option<unsafe extern "C" fn(*mut c_void, RawStatus)>,
+    /// Passed back as the first argument of `logger`.
+    pub component_environment: *mut c_void,
+}
+
+macro_rules! fmi2_functions {
+    ($($field:ident : $symbol:literal => fn($($arg:ty),*) $(-> $ret:ty)?;)*) => {
+        /// Every function of the FMI 2.0 common and co-simulation API, as raw pointers into the
+        /// loaded library (valid while the [`Library`] that holds them is alive).
+        #[allow(missing_docs)]
+        pub struct Functions {
+            $(pub $field: unsafe extern "C" fn($($arg),*) $(-> $ret)?,)*
+        }
+
+        impl Functions {
+            /// Names of all functions that are resolved (common + co-simulation API).
+            pub const SYMBOLS: &'static [&'static str] = &[$($symbol),*];
+
+            fn resolve(library: &libloading::Library, path: &Path) -> Result<Functions, FmiError> {
+                Ok(Functions {
+                    $($field: {
+                        // SAFETY: the type is that of the FMI 2.0 header for this symbol.
+                        let symbol = unsafe {
+                            library.get::<unsafe extern "C" fn($($arg),*) $(-> $ret)?>($symbol)
+                        }
+                        .map_err(|_| FmiError::MissingSymbol {
+                            path: path.to_path_buf(),
+                            symbol: $symbol.to_string(),
+                        })?;
+                        *symbol
+                    },)*
+                })
+            }
+        }
+    };
+}
+
+fmi2_functions! {
+    get_types_platform: "fmi2GetTypesPlatform" => fn() -> *const c_char;
+    get_version: "fmi2GetVersion" => fn() -> *const c_char;
+    set_debug_logging: "fmi2SetDebugLogging" => fn(Component, Fmi2Boolean, usize, *const *const c_char) -> RawStatus;
+    instantiate: "fmi2Instantiate" => fn(*const c_char, c_int, *const c_char, *const c_char, *const CallbackFunctions, Fmi2Boolean, Fmi2Boolean) -> Component;
+    free_instance: "fmi2FreeInstance" => fn(Component);
+    setup_experiment: "fmi2SetupExperiment" => fn(Component, Fmi2Boolean, f64, f64, Fmi2Boolean, f64) -> RawStatus;
+    enter_initialization_mode: "fmi2EnterInitializationMode" => fn(Component) -> RawStatus;
+    exit_initialization_mode: "fmi2ExitInitializationMode" => fn(Component) -> RawStatus;
+    terminate: "fmi2Terminate" => fn(Component) -> RawStatus;
+    reset: "fmi2Reset" => fn(Component) -> RawStatus;
+    get_real: "fmi2GetReal" => fn(Component, *const ValueReference, usize, *mut f64) -> RawStatus;
+    get_integer: "fmi2GetInteger" => fn(Component, *const ValueReference, usize, *mut c_int) -> RawStatus;
+    get_boolean: "fmi2GetBoolean" => fn(Component, *const ValueReference, usize, *mut Fmi2Boolean) -> RawStatus;
+    get_string: "fmi2GetString" => fn(Component, *const ValueReference, usize, *mut *const c_char) -> RawStatus;
+    set_real: "fmi2SetReal" => fn(Component, *const ValueReference, usize, *const f64) -> RawStatus;
+    set_integer: "fmi2SetInteger" => fn(Component, *const ValueReference, usize, *const c_int) -> RawStatus;
+    set_boolean: "fmi2SetBoolean" => fn(Component, *const ValueReference, usize, *const Fmi2Boolean) -> RawStatus;
+    set_string: "fmi2SetString" => fn(Component, *const ValueReference, usize, *const *const c_char) -> RawStatus;
+    get_fmu_state: "fmi2GetFMUstate" => fn(Component, *mut FmuStatePtr) -> RawStatus;
+    set_fmu_state: "fmi2SetFMUstate" => fn(Component, FmuStatePtr) -> RawStatus;
+    free_fmu_state: "fmi2FreeFMUstate" => fn(Component, *mut FmuStatePtr) -> RawStatus;
+    serialized_fmu_state_size: "fmi2SerializedFMUstateSize" => fn(Component, FmuStatePtr, *mut usize) -> RawStatus;
+    serialize_fmu_state: "fmi2SerializeFMUstate" => fn(Component, FmuStatePtr, *mut c_char, usize) -> RawStatus;
+    deserialize_fmu_state: "fmi2DeSerializeFMUstate" => fn(Component, *const c_char, usize, *mut FmuStatePtr) -> RawStatus;
+    get_directional_derivative: "fmi2GetDirectionalDerivative" => fn(Component, *const ValueReference, usize, *const ValueReference, usize, *const f64, *mut f64) -> RawStatus;
+    set_real_input_derivatives: "fmi2SetRealInputDerivatives" => fn(Component, *const ValueReference, usize, *const c_int, *const f64) -> RawStatus;
+    get_real_output_derivatives: "fmi2GetRealOutputDerivatives" => fn(Component, *const ValueReference, usize, *const c_int, *mut f64) -> RawStatus;
+    do_step: "fmi2DoStep" => fn(Component, f64, f64, Fmi2Boolean) -> RawStatus;
+    cancel_step: "fmi2CancelStep" => fn(Component) -> RawStatus;
+    get_status: "fmi2GetStatus" => fn(Component, c_int, *mut RawStatus) -> RawStatus;
+    get_real_status: "fmi2GetRealStatus" => fn(Component, c_int, *mut f64) -> RawStatus;
+    get_integer_status: "fmi2GetIntegerStatus" => fn(Component, c_int, *mut c_int) -> RawStatus;
+    get_boolean_status: "fmi2GetBooleanStatus" => fn(Component, c_int, *mut Fmi2Boolean) -> RawStatus;
+    get_string_status: "fmi2GetStringStatus" => fn(Component, c_int, *mut *const c_char) -> RawStatus;
+}
+
+/// An opened FMU shared library with all its FMI 2.0 functions resolved.
+pub struct Library {
+    /// The resolved functions (pointers into `_library`).
+    pub functions: Functions,
+    /// Where the library was loaded from.
+    pub path: PathBuf,
+    // Declared last: dropped (unloaded) after nothing can use the pointers any more.
+    _library: libloading::Library,
+}
+
+impl Library {
+    /// Opens the shared library at `path` and resolves every FMI 2.0 co-simulation function; a
+    /// missing one is an error naming it.
+    pub fn load(path: &Path) -> Result<Library, FmiError> {
+        if !path.is_file() {
+            return Err(FmiError::Library {
+                path: path.to_path_buf(),
+                reason: "no such file".into(),
+            });
+        }
+        // SAFETY: loading a shared library runs its initialisers; an FMU is trusted code by the
+        // nature of co-simulation (the user asked us to run it).
+        let library = unsafe { libloading::Library::new(path) }.map_err(|e| FmiError::Library {
+            path: path.to_path_buf(),
+            reason: e.to_string(),
+        })?;
+        let functions = Functions::resolve(&library, path)?;
+        Ok(Library {
+            functions,
+            path: path.to_path_buf(),
+            _library: library,
+        })
+    }
+}
+
+impl std::fmt::Debug for Library {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Library").field("path", &self.path).finish()
+    }
+}

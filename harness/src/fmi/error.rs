@@ -1,0 +1,161 @@
+//! Errors of FMU loading and calling. Each message names what was wrong, where, and what is allowed.
+
+use std::path::PathBuf;
+
+use super::Status;
+
+/// Everything that can go wrong while loading or driving an FMU.
+#[derive(Debug, thiserror::Error)]
+pub enum FmiError {
+    /// A file could not be read or written.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file or folder concerned.
+        path: PathBuf,
+        /// The operating system's reason.
+        source: std::io::Error,
+    },
+    /// The file is not a readable zip archive.
+    #[error("{path}: not an FMU (not a zip archive: {reason})")]
+    NotAZip {
+        /// The archive.
+        path: PathBuf,
+        /// The zip reader's reason.
+        reason: String,
+    },
+    /// An archive entry would be written outside the extraction folder.
+    #[error(
+        "{archive}: entry \"{entry}\" would be extracted outside the archive's folder (absolute paths and `..` are not allowed)"
+    )]
+    UnsafeEntry {
+        /// The archive.
+        archive: PathBuf,
+        /// The entry's name as stored.
+        entry: String,
+    },
+    /// A file the FMI standard requires is not in the archive.
+    #[error("{archive}: not an FMU: it has no {entry}")]
+    MissingEntry {
+        /// The archive.
+        archive: PathBuf,
+        /// The missing entry, e.g. `modelDescription.xml`.
+        entry: String,
+    },
+    /// The XML text is not well formed.
+    #[error("{file}: XML syntax error at line {line}: {message}")]
+    XmlSyntax {
+        /// The XML file.
+        file: String,
+        /// 1-based line.
+        line: usize,
+        /// The parser's message.
+        message: String,
+    },
+    /// A required attribute is absent.
+    #[error("{file}: line {line}: <{element}> has no required attribute `{attribute}`")]
+    MissingAttribute {
+        /// The XML file.
+        file: String,
+        /// The element.
+        element: String,
+        /// 1-based line of the element.
+        line: usize,
+        /// The missing attribute.
+        attribute: String,
+    },
+    /// An attribute has a value outside what is allowed.
+    #[error("{0}")]
+    InvalidAttribute(Box<InvalidAttribute>),
+    /// A required element is absent or an element is structurally wrong.
+    #[error("{file}: {message}")]
+    InvalidStructure {
+        /// The XML file.
+        file: String,
+        /// What is wrong, naming the element.
+        message: String,
+    },
+    /// The shared library could not be opened.
+    #[error("{path}: cannot load the FMU's binary: {reason}")]
+    Library {
+        /// The shared library.
+        path: PathBuf,
+        /// The dynamic loader's reason.
+        reason: String,
+    },
+    /// The shared library lacks a function every FMI 2.0 co-simulation FMU must export.
+    #[error("{path}: the binary does not export the FMI 2.0 function `{symbol}`")]
+    MissingSymbol {
+        /// The shared library.
+        path: PathBuf,
+        /// The missing function.
+        symbol: String,
+    },
+    /// No variable of that name or value reference exists.
+    #[error("{model}: no variable {what}")]
+    UnknownVariable {
+        /// The model name.
+        model: String,
+        /// The name or value reference looked for.
+        what: String,
+    },
+    /// The variable exists but has another type than the call needs.
+    #[error("{model}: variable `{name}` is {actual}, not {expected}")]
+    WrongType {
+        /// The model name.
+        model: String,
+        /// The variable.
+        name: String,
+        /// Its declared type.
+        actual: String,
+        /// The type the call needs.
+        expected: String,
+    },
+    /// `fmi2Instantiate` returned NULL.
+    #[error("{instance}: fmi2Instantiate failed{reason}")]
+    InstantiateFailed {
+        /// The instance name.
+        instance: String,
+        /// ": <last logged message>" or empty.
+        reason: String,
+    },
+    /// An FMI function returned fmi2Error, fmi2Fatal (or another status the caller cannot accept).
+    #[error("{instance}: {function} returned {status}{reason}")]
+    Call {
+        /// The instance name.
+        instance: String,
+        /// The FMI function called.
+        function: &'static str,
+        /// Its status.
+        status: Status,
+        /// ": <last logged message>" or empty.
+        reason: String,
+    },
+    /// The FMU is not usable for what is asked (e.g. model exchange only, wrong FMI version).
+    #[error("{path}: {message}")]
+    Unsupported {
+        /// The FMU.
+        path: PathBuf,
+        /// Why, and what is supported.
+        message: String,
+    },
+}
+
+/// Details of [`FmiError::InvalidAttribute`].
+#[derive(Debug, thiserror::Error)]
+#[error(
+    "{file}: line {line}: <{element}> attribute `{attribute}` = \"{value}\" is invalid (allowed: {allowed})"
+)]
+pub struct InvalidAttribute {
+    /// The XML file.
+    pub file: String,
+    /// The element.
+    pub element: String,
+    /// 1-based line of the element.
+    pub line: usize,
+    /// The attribute.
+    pub attribute: String,
+    /// Its value as written.
+    pub value: String,
+    /// What would be accepted.
+    pub allowed: String,
+}

@@ -1,0 +1,726 @@
+//! `modelDescription.xml` of FMI 2.0: what a co-simulation master needs, read with quick-xml.
+//!
+//! Unknown attributes and elements are ignored; what is required and missing, or malformed, is an
+//! [`FmiError`] naming the file, the element (with its line) and the attribute.
+
+use super::FmiError;
+use super::error::InvalidAttribute;
+use super::xml::{self, Element};
+
+/// The type of a scalar variable (FMI 2.0 `Real`, `Integer`, `Boolean`, `String`, `Enumeration`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum VariableType {
+    /// 64-bit float.
+    Real,
+    /// 32-bit signed integer.
+    Integer,
+    /// Boolean (fmi2Boolean, an int).
+    Boolean,
+    /// Text.
+    String,
+    /// Enumeration (accessed as Integer).
+    Enumeration,
+}
+
+impl VariableType {
+    /// The type used to get and set it (Enumeration is accessed as Integer).
+    pub fn access_type(self) -> VariableType {
+        match self {
+            VariableType::Enumeration => VariableType::Integer,
+            other => other,
+        }
+    }
+
+    /// The element name in modelDescription.xml.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            VariableType::Real => "Real",
+            VariableType::Integer => "Integer",
+            VariableType::Boolean => "Boolean",
+            VariableType::String => "String",
+            VariableType::Enumeration => "Enumeration",
+        }
+    }
+}
+
+impl std::fmt::Display for VariableType {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// FMI 2.0 causality of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    /// Independent parameter, set before initialisation.
+    Parameter,
+    /// Computed from parameters.
+    CalculatedParameter,
+    /// Set from outside during the run.
+    Input,
+    /// Read from outside during the run.
+    Output,
+    /// Internal (the default).
+    Local,
+    /// The independent variable (time).
+    Independent,
+}
+
+/// FMI 2.0 variability of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    /// Never changes.
+    Constant,
+    /// Fixed after initialisation.
+    Fixed,
+    /// Changes only at event instants, settable between steps.
+    Tunable,
+    /// Changes at event instants.
+    Discrete,
+    /// May change continuously (the default).
+    Continuous,
+}
+
+/// FMI 2.0 `initial` attribute.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    /// The start value is the initial value.
+    Exact,
+    /// The start value is a guess.
+    Approx,
+    /// Computed during initialisation.
+    Calculated,
+}
+
+/// A start value of a variable.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    /// Real value (in the variable's unit).
+    Real(f64),
+    /// Integer or enumeration value.
+    Integer(i32),
+    /// Boolean value.
+    Boolean(bool),
+    /// String value.
+    String(String),
+}
+
+impl Value {
+    /// Parses `text` as a value of type `kind` (Booleans: `true`/`false`/`1`/`0`).
+    pub fn parse(kind: VariableType, text: &str) -> Option<Value> {
+        let text = text.trim();
+        match kind {
+            VariableType::Real => text.parse().ok().map(Value::Real),
+            VariableType::Integer | VariableType::Enumeration => {
+                text.parse().ok().map(Value::Integer)
+            }
+            VariableType::Boolean => match text {
+                "true" | "1" => Some(Value::Boolean(true)),
+                "false" | "0" => Some(Value::Boolean(false)),
+                _ => None,
+            },
+            VariableType::String => Some(Value::String(text.to_string())),
+        }
+    }
+}
+
+impl std::fmt::Display for Value {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Value::Real(v) => write!(f, "{v}"),
+            Value::Integer(v) => write!(f, "{v}"),
+            Value::Boolean(v) => write!(f, "{v}"),
+            Value::String(v) => write!(f, "{v}"),
+        }
+    }
+}
+
+/// The `<CoSimulation>` element: model identifier and capability flags.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct CoSimulation {
+    /// Name of the shared library (without `.so`) and prefix of nothing (FMI 2.0 binaries export
+    /// plain `fmi2*` names).
+    pub model_identifier: String,
+    /// Needs an external tool to run.
+    pub needs_execution_tool: bool,
+    /// Accepts a different step size at each DoStep.
+    pub can_handle_variable_communication_step_size: bool,
+    /// Can interpolate inputs given their derivatives.
+    pub can_interpolate_inputs: bool,
+    /// Highest order of output derivatives it provides.
+    pub max_output_derivative_order: u32,
+    /// Can return fmi2Pending from DoStep.
+    pub can_run_asynchronuously: bool,
+    /// Only one instance per process.
+    pub can_be_instantiated_only_once_per_process: bool,
+    /// Ignores the memory callbacks.
+    pub can_not_use_memory_management_functions: bool,
+    /// Implements fmi2GetFMUstate / fmi2SetFMUstate.
+    pub can_get_and_set_fmu_state: bool,
+    /// Implements state serialisation.
+    pub can_serialize_fmu_state: bool,
+    /// Implements fmi2GetDirectionalDerivative.
+    pub provides_directional_derivative: bool,
+}
+
+/// SI base-unit exponents, factor and offset of a unit: `value_SI = factor · value + offset`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BaseUnit {
+    /// Exponents of kg, m, s, A, K, mol, cd, rad.
+    pub exponents: [i32; 8],
+    /// Scale to SI.
+    pub factor: f64,
+    /// Offset to SI.
+    pub offset: f64,
+}
+
+impl Default for BaseUnit {
+    fn default() -> Self {
+        BaseUnit {
+            exponents: [0; 8],
+            factor: 1.0,
+            offset: 0.0,
+        }
+    }
+}
+
+/// A `<Unit>` of `<UnitDefinitions>`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Unit {
+    /// The unit's name, as variables refer to it (e.g. `mm`).
+    pub name: String,
+    /// Its relation to SI, if declared.
+    pub base_unit: Option<BaseUnit>,
+}
+
+/// A `<SimpleType>` of `<TypeDefinitions>`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimpleType {
+    /// Name that variables refer to via `declaredType`.
+    pub name: String,
+    /// The value type.
+    pub kind: VariableType,
+    /// Unit of a Real type.
+    pub unit: Option<String>,
+}
+
+/// `<DefaultExperiment>`: suggested times (s) and tolerance.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct DefaultExperiment {
+    /// Start time (s).
+    pub start_time: Option<f64>,
+    /// Stop time (s).
+    pub stop_time: Option<f64>,
+    /// Relative tolerance.
+    pub tolerance: Option<f64>,
+    /// Step size (s).
+    pub step_size: Option<f64>,
+}
+
+/// A `<ScalarVariable>`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScalarVariable {
+    /// Unique name, e.g. `node.L1.z`.
+    pub name: String,
+    /// Value reference used in get/set calls.
+    pub value_reference: u32,
+    /// Description text.
+    pub description: Option<String>,
+    /// Causality (default local).
+    pub causality: Causality,
+    /// Variability (default continuous).
+    pub variability: Variability,
+    /// `initial`, if given.
+    pub initial: Option<Initial>,
+    /// The value type.
+    pub kind: VariableType,
+    /// Start value, if given.
+    pub start: Option<Value>,
+    /// Unit: the variable's own or that of its declared type.
+    pub unit: Option<String>,
+    /// The `declaredType`, if any.
+    pub declared_type: Option<String>,
+}
+
+/// What a co-simulation master reads from `modelDescription.xml`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelDescription {
+    /// `fmiVersion` (must be "2.0" to be loaded).
+    pub fmi_version: String,
+    /// `modelName`.
+    pub model_name: String,
+    /// `guid`, passed to fmi2Instantiate.
+    pub guid: String,
+    /// `description`.
+    pub description: Option<String>,
+    /// `generationTool`.
+    pub generation_tool: Option<String>,
+    /// The co-simulation interface, if the FMU has one.
+    pub co_simulation: Option<CoSimulation>,
+    /// `<UnitDefinitions>`.
+    pub units: Vec<Unit>,
+    /// `<TypeDefinitions>`.
+    pub types: Vec<SimpleType>,
+    /// `<LogCategories>` names.
+    pub log_categories: Vec<String>,
+    /// `<DefaultExperiment>`.
+    pub default_experiment: Option<DefaultExperiment>,
+    /// `<ModelVariables>` in order (index + 1 is the ModelStructure index).
+    pub variables: Vec<ScalarVariable>,
+}
+
+impl ModelDescription {
+    /// The variable called `name`.
+    pub fn variable(&self, name: &str) -> Option<&ScalarVariable> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// The unit definition called `name`.
+    pub fn unit(&self, name: &str) -> Option<&Unit> {
+        self.units.iter().find(|u| u.name == name)
+    }
+
+    /// Parses the text of a modelDescription.xml; `file` names it in errors.
+    pub fn parse(text: &str, file: &str) -> Result<ModelDescription, FmiError> {
+        let root = xml::parse(text).map_err(|e| FmiError::XmlSyntax {
+            file: file.to_string(),
+            line: e.line,
+            message: e.message,
+        })?;
+        Parser { file }.model_description(&root)
+    }
+}
+
+struct Parser<'a> {
+    file: &'a str,
+}
+
+impl Parser<'_> {
+    fn required<'e>(&self, element: &'e Element, attribute: &str) -> Result<&'e str, FmiError> {
+        element
+            .attr(attribute)
+            .ok_or_else(|| FmiError::MissingAttribute {
+                file: self.file.to_string(),
+                element: element.name.clone(),
+                line: element.line,
+                attribute: attribute.to_string(),
+            })
+    }
+
+    fn invalid(&self, element: &Element, attribute: &str, value: &str, allowed: &str) -> FmiError {
+        FmiError::InvalidAttribute(Box::new(InvalidAttribute {
+            file: self.file.to_string(),
+            element: element.name.clone(),
+            line: element.line,
+            attribute: attribute.to_string(),
+            value: value.to_string(),
+            allowed: allowed.to_string(),
+        }))
+    }
+
+    fn boolean(&self, element: &Element, attribute: &str) -> Result<bool, FmiError> {
+        match element.attr(attribute) {
+            None => Ok(false),
+            Some("true") | Some("1") => Ok(true),
+            Some("false") | Some("0") => Ok(false),
+            Some(other) => Err(self.invalid(element, attribute, other, "true, false")),
+        }
+    }
+
+    fn real(&self, element: &Element, attribute: &str) -> Result<Option<f64>, FmiError> {
+        element
+            .attr(attribute)
+            .map(|v| {
+                v.trim()
+                    .parse::<f64>()
+                    .map_err(|_| self.invalid(element, attribute, v, "a real number"))
+            })
+            .transpose()
+    }
+
+    fn integer<T: std::str::FromStr>(
+        &self,
+        element: &Element,
+        attribute: &str,
+    ) -> Result<Option<T>, FmiError> {
+        element
+            .attr(attribute)
+            .map(|v| {
+                v.trim()
+                    .parse::<T>()
+                    .map_err(|_| self.invalid(element, attribute, v, "an integer"))
+            })
+            .transpose()
+    }
+
+    fn model_description(&self, root: &Element) -> Result<ModelDescription, FmiError> {
+        if root.name != "fmiModelDescription" {
+            return Err(FmiError::InvalidStructure {
+                file: self.file.to_string(),
+                message: format!(
+                    "the root element is <{}>, expected <fmiModelDescription>",
+                    root.name
+                ),
+            });
+        }
+        let fmi_version = self.required(root, "fmiVersion")?.to_string();
+        let model_name = self.required(root, "modelName")?.to_string();
+        let guid = self.required(root, "guid")?.to_string();
+        let co_simulation = root
+            .child("CoSimulation")
+            .map(|cs| self.co_simulation(cs))
+            .transpose()?;
+        let units = match root.child("UnitDefinitions") {
+            Some(defs) => defs
+                .children_named("Unit")
+                .map(|u| self.unit(u))
+                .collect::<Result<_, _>>()?,
+            None => Vec::new(),
+        };
+        let types = match root.child("TypeDefinitions") {
+            Some(defs) => defs
+                .children_named("SimpleType")
+                .map(|t| self.simple_type(t))
+                .collect::<Result<_, _>>()?,
+            None => Vec::new(),
+        };
+        let log_categories = match root.child("LogCategories") {
+            Some(defs) => defs
+                .children_named("Category")
+                .map(|c| self.required(c, "name").map(str::to_string))
+                .collect::<Result<_, _>>()?,
+            None => Vec::new(),
+        };
+        let default_experiment = root
+            .child("DefaultExperiment")
+            .map(|d| {
+                Ok::<_, FmiError>(DefaultExperiment {
+                    start_time: self.real(d, "startTime")?,
+                    stop_time: self.real(d, "stopTime")?,
+                    tolerance: self.real(d, "tolerance")?,
+                    step_size: self.real(d, "stepSize")?,
+                })
+            })
+            .transpose()?;
+        let model_variables =
+            root.child("ModelVariables")
+                .ok_or_else(|| FmiError::InvalidStructure {
+                    file: self.file.to_string(),
+                    message: "<fmiModelDescription> has no <ModelVariables>".into(),
+                })?;
+        let mut variables = Vec::new();
+        for element in model_variables.children_named("ScalarVariable") {
+            variables.push(self.variable(element, &types)?);
+        }
+        let mut seen = std::collections::HashSet::new();
+        for v in &variables {
+            if !seen.insert(v.name.as_str()) {
+                return Err(FmiError::InvalidStructure {
+                    file: self.file.to_string(),
+                    message: format!("variable name `{}` is used twice", v.name),
+                });
+            }
+        }
+        Ok(ModelDescription {
+            fmi_version,
+            model_name,
+            guid,
+            description: root.attr("description").map(str::to_string),
+            generation_tool: root.attr("generationTool").map(str::to_string),
+            co_simulation,
+            units,
+            types,
+            log_categories,
+            default_experiment,
+            variables,
+        })
+    }
+
+    fn co_simulation(&self, cs: &Element) -> Result<CoSimulation, FmiError> {
+        Ok(CoSimulation {
+            model_identifier: self.required(cs, "modelIdentifier")?.to_string(),
+            needs_execution_tool: self.boolean(cs, "needsExecutionTool")?,
+            can_handle_variable_communication_step_size: self
+                .boolean(cs, "canHandleVariableCommunicationStepSize")?,
+            can_interpolate_inputs: self.boolean(cs, "canInterpolateInputs")?,
+            max_output_derivative_order: self.integer(cs, "maxOutputDerivativeOrder")?.unwrap_or(0),
+            can_run_asynchronuously: self.boolean(cs, "canRunAsynchronuously")?,
+            can_be_instantiated_only_once_per_process: self
+                .boolean(cs, "canBeInstantiatedOnlyOncePerProcess")?,
+            can_not_use_memory_management_functions: self
+                .boolean(cs, "canNotUseMemoryManagementFunctions")?,
+            can_get_and_set_fmu_state: self.boolean(cs, "canGetAndSetFMUstate")?,
+            can_serialize_fmu_state: self.boolean(cs, "canSerializeFMUstate")?,
+            provides_directional_derivative: self.boolean(cs, "providesDirectionalDerivative")?,
+        })
+    }
+
+    fn unit(&self, element: &Element) -> Result<Unit, FmiError> {
+        let name = self.required(element, "name")?.to_string();
+        let base_unit = element
+            .child("BaseUnit")
+            .map(|b| {
+                let mut exponents = [0; 8];
+                for (i, key) in ["kg", "m", "s", "A", "K", "mol", "cd", "rad"]
+                    .iter()
+                    .enumerate()
+                {
+                    exponents[i] = self.integer(b, key)?.unwrap_or(0);
+                }
+                Ok::<_, FmiError>(BaseUnit {
+                    exponents,
+                    factor: self.real(b, "factor")?.unwrap_or(1.0),
+                    offset: self.real(b, "offset")?.unwrap_or(0.0),
+                })
+            })
+            .transpose()?;
+        Ok(Unit { name, base_unit })
+    }
+
+    fn type_element<'e>(
+        &self,
+        parent: &'e Element,
+    ) -> Result<(&'e Element, VariableType), FmiError> {
+        for child in &parent.children {
+            let kind = match child.name.as_str() {
+                "Real" => VariableType::Real,
+                "Integer" => VariableType::Integer,
+                "Boolean" => VariableType::Boolean,
+                "String" => VariableType::String,
+                "Enumeration" => VariableType::Enumeration,
+                _ => continue,
+            };
+            return Ok((child, kind));
+        }
+        Err(FmiError::InvalidStructure {
+            file: self.file.to_string(),
+            message: format!(
+                "line {}: <{}> has no type element (allowed: Real, Integer, Boolean, String, Enumeration)",
+                parent.line, parent.name
+            ),
+        })
+    }
+
+    fn simple_type(&self, element: &Element) -> Result<SimpleType, FmiError> {
+        let name = self.required(element, "name")?.to_string();
+        let (type_element, kind) = self.type_element(element)?;
+        Ok(SimpleType {
+            name,
+            kind,
+            unit: type_element.attr("unit").map(str::to_string),
+        })
+    }
+
+    fn variable(
+        &self,
+        element: &Element,
+        types: &[SimpleType],
+    ) -> Result<ScalarVariable, FmiError> {
+        let name = self.required(element, "name")?.to_string();
+        let vr_text = self.required(element, "valueReference")?;
+        let value_reference = vr_text.trim().parse::<u32>().map_err(|_| {
+            self.invalid(
+                element,
+                "valueReference",
+                vr_text,
+                "an unsigned 32-bit integer",
+            )
+        })?;
+        let causality = match element.attr("causality").unwrap_or("local") {
+            "parameter" => Causality::Parameter,
+            "calculatedParameter" => Causality::CalculatedParameter,
+            "input" => Causality::Input,
+            "output" => Causality::Output,
+            "local" => Causality::Local,
+            "independent" => Causality::Independent,
+            other => {
+                return Err(self.invalid(
+                    element,
+                    "causality",
+                    other,
+                    "parameter, calculatedParameter, input, output, local, independent",
+                ));
+            }
+        };
+        let variability = match element.attr("variability").unwrap_or("continuous") {
+            "constant" => Variability::Constant,
+            "fixed" => Variability::Fixed,
+            "tunable" => Variability::Tunable,
+            "discrete" => Variability::Discrete,
+            "continuous" => Variability::Continuous,
+            other => {
+                return Err(self.invalid(
+                    element,
+                    "variability",
+                    other,
+                    "constant, fixed, tunable, discrete, continuous",
+                ));
+            }
+        };
+        let initial = match element.attr("initial") {
+            None => None,
+            Some("exact") => Some(Initial::Exact),
+            Some("approx") => Some(Initial::Approx),
+            Some("calculated") => Some(Initial::Calculated),
+            Some(other) => {
+                return Err(self.invalid(element, "initial", other, "exact, approx, calculated"));
+            }
+        };
+        let (type_element, kind) = self.type_element(element)?;
+        let declared_type = type_element.attr("declaredType").map(str::to_string);
+        let declared = match &declared_type {
+            Some(t) => Some(types.iter().find(|s| &s.name == t).ok_or_else(|| {
+                self.invalid(
+                    type_element,
+                    "declaredType",
+                    t,
+                    "the name of a <SimpleType> in <TypeDefinitions>",
+                )
+            })?),
+            None => None,
+        };
+        let start = match type_element.attr("start") {
+            Some(text) => Some(Value::parse(kind, text).ok_or_else(|| {
+                self.invalid(
+                    type_element,
+                    "start",
+                    text,
+                    &format!("a {} value", kind.as_str()),
+                )
+            })?),
+            None => None,
+        };
+        let unit = type_element
+            .attr("unit")
+            .map(str::to_string)
+            .or_else(|| declared.and_then(|d| d.unit.clone()));
+        Ok(ScalarVariable {
+            name,
+            value_reference,
+            description: element.attr("description").map(str::to_string),
+            causality,
+            variability,
+            initial,
+            kind,
+            start,
+            unit,
+            declared_type,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const GOOD: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Toy" guid="{123}" vendorThing="ignored">
+  <CoSimulation modelIdentifier="toy" canGetAndSetFMUstate="true" futureFlag="x"/>
+  <UnitDefinitions>
+    <Unit name="mm"><BaseUnit m="1" factor="0.001"/></Unit>
+    <Unit name="degC"><BaseUnit K="1" offset="273.15"/></Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Length"><Real unit="mm"/></SimpleType>
+  </TypeDefinitions>
+  <UnknownFutureElement><Whatever/></UnknownFutureElement>
+  <DefaultExperiment startTime="0" stopTime="20" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="z" valueReference="1" causality="output" initial="calculated">
+      <Real declaredType="Length"/>
+    </ScalarVariable>
+    <ScalarVariable name="k" valueReference="2" causality="parameter" variability="fixed">
+      <Real start="2.5" unit="mm"/>
+      <Annotations/>
+    </ScalarVariable>
+    <ScalarVariable name="on" valueReference="3" causality="input"><Boolean start="true"/></ScalarVariable>
+    <ScalarVariable name="n" valueReference="4"><Integer start="-3"/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure><Outputs><Unknown index="1"/></Outputs></ModelStructure>
+</fmiModelDescription>"#;
+
+    #[test]
+    fn reads_what_a_master_needs_and_ignores_the_unknown() {
+        let md = ModelDescription::parse(GOOD, "modelDescription.xml").unwrap();
+        assert_eq!(md.fmi_version, "2.0");
+        assert_eq!(md.model_name, "Toy");
+        assert_eq!(md.guid, "{123}");
+        let cs = md.co_simulation.as_ref().unwrap();
+        assert_eq!(cs.model_identifier, "toy");
+        assert!(cs.can_get_and_set_fmu_state);
+        assert!(!cs.can_serialize_fmu_state);
+        assert_eq!(
+            md.unit("mm").unwrap().base_unit.as_ref().unwrap().factor,
+            0.001
+        );
+        assert_eq!(
+            md.unit("degC").unwrap().base_unit.as_ref().unwrap().offset,
+            273.15
+        );
+        assert_eq!(
+            md.default_experiment.as_ref().unwrap().step_size,
+            Some(0.001)
+        );
+        let z = md.variable("z").unwrap();
+        assert_eq!(z.causality, Causality::Output);
+        assert_eq!(z.variability, Variability::Continuous);
+        assert_eq!(z.initial, Some(Initial::Calculated));
+        assert_eq!(
+            z.unit.as_deref(),
+            Some("mm"),
+            "unit inherited from the declared type"
+        );
+        let k = md.variable("k").unwrap();
+        assert_eq!(k.start, Some(Value::Real(2.5)));
+        assert_eq!(k.variability, Variability::Fixed);
+        assert_eq!(md.variable("on").unwrap().start, Some(Value::Boolean(true)));
+        let n = md.variable("n").unwrap();
+        assert_eq!(n.causality, Causality::Local);
+        assert_eq!(n.start, Some(Value::Integer(-3)));
+    }
+
+    #[test]
+    fn a_syntax_error_names_the_file_and_line() {
+        let broken = GOOD.replace("</ModelVariables>", "</ModelVariable>");
+        let message = ModelDescription::parse(&broken, "x/modelDescription.xml")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            message.starts_with("x/modelDescription.xml: XML syntax error at line"),
+            "{message}"
+        );
+    }
+
+    #[test]
+    fn a_missing_required_attribute_names_element_and_attribute() {
+        let broken = GOOD.replace(r#"name="k" valueReference="2""#, r#"name="k""#);
+        let message = ModelDescription::parse(&broken, "modelDescription.xml")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            message.contains("<ScalarVariable> has no required attribute `valueReference`"),
+            "{message}"
+        );
+        let no_guid = GOOD.replace(r#"guid="{123}""#, "");
+        let message = ModelDescription::parse(&no_guid, "modelDescription.xml")
+            .unwrap_err()
+            .to_string();
+        assert!(message.contains("`guid`"), "{message}");
+    }
+
+    #[test]
+    fn malformed_values_are_errors() {
+        let bad = GOOD.replace(r#"start="2.5""#, r#"start="two""#);
+        let message = ModelDescription::parse(&bad, "m.xml")
+            .unwrap_err()
+            .to_string();
+        assert!(message.contains("`start` = \"two\""), "{message}");
+        let bad = GOOD.replace(r#"causality="input""#, r#"causality="sideways""#);
+        let message = ModelDescription::parse(&bad, "m.xml")
+            .unwrap_err()
+            .to_string();
+        assert!(message.contains("causality"), "{message}");
+        let bad = GOOD.replace(r#"declaredType="Length""#, r#"declaredType="Nope""#);
+        assert!(ModelDescription::parse(&bad, "m.xml").is_err());
+    }
+}

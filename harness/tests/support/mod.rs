@@ -1,0 +1,125 @@
+//! Test support: builds FMUs from the tiny C model `toy_fmu.c` (compiled with the system C
+//! compiler `cc`) and zip archives with chosen entries.
+#![allow(dead_code)]
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+
+/// Units used by the toy FMU's variables.
+#[derive(Clone, Debug, Default)]
+pub struct ToyUnits {
+    /// Unit of `u` (None: no unit attribute).
+    pub u: Option<&'static str>,
+    /// Unit of `y`.
+    pub y: Option<&'static str>,
+}
+
+fn unit_attr(unit: Option<&str>) -> String {
+    unit.map(|u| format!(" unit=\"{u}\"")).unwrap_or_default()
+}
+
+/// The modelDescription.xml of the toy FMU with model identifier `id`.
+pub fn toy_model_description(id: &str, units: &ToyUnits) -> String {
+    format!(
+        r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Toy" guid="{{toy-guid}}" generationTool="harness tests" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="{id}" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"/>
+  <UnitDefinitions>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="mm"><BaseUnit m="1" factor="0.001"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+  </UnitDefinitions>
+  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.1"/>
+  <ModelVariables>
+    <ScalarVariable name="u" valueReference="0" causality="input"><Real start="0"{u}/></ScalarVariable>
+    <ScalarVariable name="y" valueReference="1" causality="output" initial="calculated"><Real{y}/></ScalarVariable>
+    <ScalarVariable name="k" valueReference="2" causality="parameter" variability="tunable"><Real start="1"/></ScalarVariable>
+    <ScalarVariable name="c" valueReference="3" causality="parameter" variability="tunable"><Real start="0"/></ScalarVariable>
+    <ScalarVariable name="fail_at" valueReference="4" causality="parameter" variability="fixed"><Real start="1e300"/></ScalarVariable>
+    <ScalarVariable name="fail_status" valueReference="5" causality="parameter" variability="fixed"><Integer start="2"/></ScalarVariable>
+    <ScalarVariable name="steps" valueReference="6" causality="output" variability="discrete" initial="calculated"><Integer/></ScalarVariable>
+    <ScalarVariable name="enabled" valueReference="7" causality="input" variability="discrete"><Boolean start="true"/></ScalarVariable>
+    <ScalarVariable name="label" valueReference="8" causality="parameter" variability="fixed"><String start="toy"/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure><Outputs><Unknown index="2"/><Unknown index="7"/></Outputs></ModelStructure>
+</fmiModelDescription>
+"#,
+        u = unit_attr(units.u),
+        y = unit_attr(units.y),
+    )
+}
+
+fn scratch() -> &'static Path {
+    static DIR: OnceLock<tempfile::TempDir> = OnceLock::new();
+    DIR.get_or_init(|| tempfile::tempdir().expect("temporary folder"))
+        .path()
+}
+
+/// Compiles the toy model into a shared library (`omit_do_step`: leave fmi2DoStep out).
+pub fn toy_library(omit_do_step: bool) -> PathBuf {
+    static FULL: OnceLock<PathBuf> = OnceLock::new();
+    static PARTIAL: OnceLock<PathBuf> = OnceLock::new();
+    let cell = if omit_do_step { &PARTIAL } else { &FULL };
+    cell.get_or_init(|| {
+        let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/support/toy_fmu.c");
+        let output = scratch().join(if omit_do_step {
+            "toy_partial.so"
+        } else {
+            "toy.so"
+        });
+        let mut command = Command::new("cc");
+        command.args(["-shared", "-fPIC", "-O2", "-fvisibility=hidden", "-o"]);
+        command.arg(&output).arg(&source).arg("-lm");
+        if omit_do_step {
+            command.arg("-DOMIT_DO_STEP");
+        }
+        let status = command.status().expect("the C compiler `cc` runs");
+        assert!(status.success(), "compiling {} failed", source.display());
+        output
+    })
+    .clone()
+}
+
+/// Writes a zip archive at `path` with the given (name, contents) entries, names stored as given.
+pub fn write_zip(path: &Path, entries: &[(&str, &[u8])]) {
+    let file = std::fs::File::create(path).expect("create zip");
+    let mut zip = zip::ZipWriter::new(file);
+    let options = zip::write::SimpleFileOptions::default();
+    for (name, bytes) in entries {
+        zip.start_file(*name, options).expect("zip entry");
+        zip.write_all(bytes).expect("zip write");
+    }
+    zip.finish().expect("zip finish");
+}
+
+/// Builds a toy FMU archive named `<file_stem>.fmu` with model identifier `id`.
+pub fn toy_fmu(file_stem: &str, id: &str, units: &ToyUnits) -> PathBuf {
+    toy_fmu_with(file_stem, id, &toy_model_description(id, units), false)
+}
+
+/// Builds a toy FMU archive with the given modelDescription text.
+pub fn toy_fmu_with(
+    file_stem: &str,
+    id: &str,
+    model_description: &str,
+    omit_do_step: bool,
+) -> PathBuf {
+    let library = std::fs::read(toy_library(omit_do_step)).expect("read library");
+    let path = scratch().join(format!("{file_stem}.fmu"));
+    let binary = format!("binaries/linux64/{id}.so");
+    write_zip(
+        &path,
+        &[
+            ("modelDescription.xml", model_description.as_bytes()),
+            (binary.as_str(), &library),
+        ],
+    );
+    path
+}
+
+/// A fresh scratch path (not created) with the given file name.
+pub fn scratch_path(name: &str) -> PathBuf {
+    scratch().join(name)
+}
