@@ -1,0 +1,137 @@
+//! The closed loop of a controller core with the plant core, at a fixed communication step.
+//!
+//! Order of one communication step from t_k to t_k+1 = (k + 1)·h (Jacobi-like, as a fixed-step FMI master
+//! with one-step exchange does it): read the plant's node outputs at t_k; the controller's output for
+//! them (direct feed-through: α(t_k) = Σ w(t_k) φ(e(t_k), ė(t_k))); `plant.advance` over h with those
+//! activations held; then `controller.step` over h with the t_k measurement held.
+#![allow(dead_code)]
+
+use fmu_controller::Controller;
+use fmu_controller::Measurement;
+use fmu_plant::{Plant, PlantInputs, PlantParams};
+
+/// What a closed-loop run reports (units mm, N, s).
+#[derive(Clone, Debug)]
+pub struct LoopResult {
+    /// Time reached (s); equals the requested end unless the plant failed.
+    pub time_s: f64,
+    /// max over nodes of |e| at the end (mm).
+    pub final_max_error_mm: f64,
+    /// max over nodes and over the last second of |e| (mm).
+    pub last_second_max_error_mm: f64,
+    /// max over nodes and over the whole run of |e| (mm).
+    pub peak_error_mm: f64,
+    /// The first time from which max |e| stays below the settle band until the end (s); None if never.
+    pub settle_time_s: Option<f64>,
+    /// Activations at the end (MUSCLE_NAMES order).
+    pub activations: [f64; 10],
+    /// Muscle forces at the end (N).
+    pub forces_n: [f64; 10],
+    /// The plant's error if it failed.
+    pub failure: Option<String>,
+}
+
+/// Settle band of issue 4 (mm).
+pub const SETTLE_BAND_MM: f64 = 0.05;
+
+fn measurement(plant: &Plant, state: &fmu_plant::PlantState, inputs: &PlantInputs) -> Measurement {
+    let out = plant.outputs(state, inputs);
+    Measurement {
+        z_mm: std::array::from_fn(|l| out.nodes[l].z_mm),
+        z_dot_mm_per_s: std::array::from_fn(|l| out.nodes[l].z_dot_mm_per_s),
+    }
+}
+
+/// Runs `controller` against the plant built from `params` for `t_end_s` seconds at step `h_s`.
+/// `targets_mm` are the controller's targets (to measure e).
+pub fn run(
+    params: PlantParams,
+    controller: &mut dyn Controller,
+    targets_mm: [f64; 5],
+    h_s: f64,
+    t_end_s: f64,
+) -> LoopResult {
+    run_perturbed(params, controller, targets_mm, h_s, t_end_s, &|_| [0.0; 5])
+}
+
+/// As [`run`], with the plant's extra load input (N, −X, at L1..L5) set to `extra_load_n(t_k)` over each
+/// step from t_k.
+pub fn run_perturbed(
+    params: PlantParams,
+    controller: &mut dyn Controller,
+    targets_mm: [f64; 5],
+    h_s: f64,
+    t_end_s: f64,
+    extra_load_n: &dyn Fn(f64) -> [f64; 5],
+) -> LoopResult {
+    let plant = Plant::new(params).expect("valid plant parameters");
+    let mut state = plant.initial_state();
+    let mut inputs = PlantInputs {
+        activation: [0.0; 10],
+        extra_load_n: [0.0; 5],
+    };
+    let steps = (t_end_s / h_s).round() as usize;
+    let max_error = |m: &Measurement| {
+        (0..5)
+            .map(|l| (targets_mm[l] - m.z_mm[l]).abs())
+            .fold(0.0, f64::max)
+    };
+    let mut result = LoopResult {
+        time_s: 0.0,
+        final_max_error_mm: 0.0,
+        last_second_max_error_mm: 0.0,
+        peak_error_mm: 0.0,
+        settle_time_s: Some(0.0),
+        activations: [0.0; 10],
+        forces_n: [0.0; 10],
+        failure: None,
+    };
+    // Tuning aid: CLOSED_LOOP_TRACE=n prints e and α every n steps.
+    let trace_every: usize = std::env::var("CLOSED_LOOP_TRACE")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0);
+    let tail_from = steps.saturating_sub((1.0 / h_s).round() as usize);
+    for k in 0..steps {
+        let m = measurement(&plant, &state, &inputs);
+        inputs.activation = controller.activations(&m).expect("finite measurement");
+        inputs.extra_load_n = extra_load_n(k as f64 * h_s);
+        if let Err(e) = plant.advance(&mut state, &inputs, h_s) {
+            result.failure = Some(e.to_string());
+            result.settle_time_s = None;
+            break;
+        }
+        controller
+            .step(&m, h_s)
+            .expect("finite measurement and step");
+        let t = (k + 1) as f64 * h_s;
+        let m_next = measurement(&plant, &state, &inputs);
+        let err = max_error(&m_next);
+        if trace_every > 0 && (k + 1) % trace_every == 0 {
+            let e: Vec<String> = (0..5)
+                .map(|l| format!("{:+.4}", targets_mm[l] - m_next.z_mm[l]))
+                .collect();
+            let a: Vec<String> = inputs
+                .activation
+                .iter()
+                .map(|a| format!("{a:.3}"))
+                .collect();
+            println!("t={t:.3} e=[{}] a=[{}]", e.join(" "), a.join(" "));
+        }
+        result.time_s = t;
+        result.final_max_error_mm = err;
+        result.peak_error_mm = result.peak_error_mm.max(err);
+        if k >= tail_from {
+            result.last_second_max_error_mm = result.last_second_max_error_mm.max(err);
+        }
+        if err >= SETTLE_BAND_MM {
+            result.settle_time_s = None;
+        } else if result.settle_time_s.is_none() {
+            result.settle_time_s = Some(t);
+        }
+    }
+    let out = plant.outputs(&state, &inputs);
+    result.activations = inputs.activation;
+    result.forces_n = std::array::from_fn(|m| out.muscles[m].force_n);
+    result
+}
