@@ -1,0 +1,401 @@
+//! The model's description built once from the variable table: value-reference dispatch data, the
+//! `modelDescription.xml` text (quick-xml) and its deterministic GUID.
+
+use crate::logging::{Category, LOG_ALL, LOG_ALL_DESCRIPTION};
+use crate::model::{Model, ModelInfo};
+use crate::units::Unit;
+use crate::variables::{Causality, Initial, Kind, Variable};
+use quick_xml::Writer;
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+use std::io;
+
+/// Namespace of the GUIDs: UUID v5 of the name `spine-cosim/fmi-export/modelDescription`.
+fn guid_namespace() -> uuid::Uuid {
+    uuid::Uuid::new_v5(
+        &uuid::Uuid::NAMESPACE_URL,
+        b"urn:spine-cosim:fmi-export:modelDescription",
+    )
+}
+
+/// Everything the adapter needs that does not change per instance: built once per process.
+pub struct Described<M> {
+    /// Identity and capabilities.
+    pub info: ModelInfo,
+    /// The table; value reference = index.
+    pub variables: Vec<Variable<M>>,
+    xml: String,
+    guid: String,
+}
+
+impl<M: Model> Described<M> {
+    /// Build and check the description; `Err` names the first rule violation.
+    pub fn try_new() -> Result<Self, String> {
+        let info = M::info();
+        let variables = M::variables();
+        check_table(&info, &variables)?;
+        let defaults = M::new();
+        let unguided = write_xml(&info, &variables, &defaults, "").map_err(|e| e.to_string())?;
+        let guid = format!(
+            "{{{}}}",
+            uuid::Uuid::new_v5(&guid_namespace(), unguided.as_bytes())
+        );
+        let xml = write_xml(&info, &variables, &defaults, &guid).map_err(|e| e.to_string())?;
+        Ok(Described {
+            info,
+            variables,
+            xml,
+            guid,
+        })
+    }
+
+    /// Build the description; panics (inside the adapter's `catch_unwind`) on a broken table, which the
+    /// model's own drift test catches first.
+    pub fn new() -> Self {
+        match Self::try_new() {
+            Ok(d) => d,
+            Err(e) => panic!(
+                "invalid variable table of {}: {e}",
+                M::info().model_identifier
+            ),
+        }
+    }
+}
+
+impl<M: Model> Default for Described<M> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<M> Described<M> {
+    /// The `modelDescription.xml` text.
+    pub fn model_description_xml(&self) -> &str {
+        &self.xml
+    }
+
+    /// The GUID: `{UUID v5}` of the modelDescription written with an empty guid.
+    pub fn guid(&self) -> &str {
+        &self.guid
+    }
+
+    /// The variable with value reference `vr`.
+    pub fn variable(&self, vr: u32) -> Option<&Variable<M>> {
+        self.variables.get(vr as usize)
+    }
+
+    /// Value reference of the variable named `name`.
+    pub fn value_reference(&self, name: &str) -> Option<u32> {
+        self.variables
+            .iter()
+            .position(|v| v.name == name)
+            .map(|i| i as u32)
+    }
+}
+
+fn check_table<M>(info: &ModelInfo, variables: &[Variable<M>]) -> Result<(), String> {
+    if info.model_identifier.is_empty()
+        || !info
+            .model_identifier
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_')
+        || info
+            .model_identifier
+            .starts_with(|c: char| c.is_ascii_digit())
+    {
+        return Err(format!(
+            "modelIdentifier \"{}\" must be a C identifier (letters, digits, '_', not starting with a digit)",
+            info.model_identifier
+        ));
+    }
+    let mut names = std::collections::HashSet::new();
+    for v in variables {
+        v.check_rules()?;
+        if !names.insert(v.name.as_str()) {
+            return Err(format!("variable name \"{}\" occurs twice", v.name));
+        }
+        if let Kind::Real {
+            min: Some(lo),
+            max: Some(hi),
+            ..
+        } = v.kind
+            && lo > hi
+        {
+            return Err(format!("variable \"{}\": min {lo} > max {hi}", v.name));
+        }
+    }
+    Ok(())
+}
+
+/// Format a Real attribute: shortest text that reads back as the same f64.
+fn real(x: f64) -> Result<String, io::Error> {
+    if !x.is_finite() {
+        return Err(io::Error::new(
+            io::ErrorKind::InvalidData,
+            format!("non-finite value {x} in modelDescription"),
+        ));
+    }
+    Ok(format!("{x:?}"))
+}
+
+fn units_used<M>(variables: &[Variable<M>]) -> Vec<Unit> {
+    let mut units: Vec<Unit> = Vec::new();
+    for v in variables {
+        if let Kind::Real { unit: Some(u), .. } = &v.kind
+            && !units.iter().any(|x| x.name == u.name)
+        {
+            units.push(*u);
+        }
+    }
+    units.sort_by(|a, b| a.name.cmp(b.name));
+    units
+}
+
+fn start_value<M>(v: &Variable<M>, defaults: &M) -> Result<Option<String>, io::Error> {
+    if !v.has_start() {
+        return Ok(None);
+    }
+    Ok(Some(match &v.kind {
+        Kind::Real { get, .. } => {
+            let x = get(defaults);
+            real(x)
+                .map_err(|e| io::Error::new(e.kind(), format!("start of \"{}\": {e}", v.name)))?
+        }
+        Kind::Integer { get, .. } => get(defaults).to_string(),
+        Kind::Boolean { get, .. } => (if get(defaults) { "true" } else { "false" }).to_string(),
+        Kind::String { get, .. } => get(defaults),
+    }))
+}
+
+fn write_xml<M>(
+    info: &ModelInfo,
+    variables: &[Variable<M>],
+    defaults: &M,
+    guid: &str,
+) -> io::Result<String> {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let mut root = BytesStart::new("fmiModelDescription");
+    for (k, v) in [
+        ("fmiVersion", "2.0"),
+        ("modelName", info.model_name),
+        ("guid", guid),
+        ("description", info.description),
+        ("author", info.author),
+        ("version", info.version),
+        ("license", info.license),
+        (
+            "generationTool",
+            concat!("fmi-export ", env!("CARGO_PKG_VERSION")),
+        ),
+        ("variableNamingConvention", "structured"),
+        ("numberOfEventIndicators", "0"),
+    ] {
+        root.push_attribute((k, v));
+    }
+    w.write_event(Event::Start(root))?;
+
+    let flag = |b: bool| if b { "true" } else { "false" };
+    let mut cs = BytesStart::new("CoSimulation");
+    for (k, v) in [
+        ("modelIdentifier", info.model_identifier),
+        ("needsExecutionTool", "false"),
+        (
+            "canHandleVariableCommunicationStepSize",
+            flag(info.can_handle_variable_communication_step_size),
+        ),
+        ("canInterpolateInputs", "false"),
+        ("maxOutputDerivativeOrder", "0"),
+        ("canRunAsynchronuously", "false"),
+        ("canBeInstantiatedOnlyOncePerProcess", "false"),
+        ("canNotUseMemoryManagementFunctions", "true"),
+        ("canGetAndSetFMUstate", "true"),
+        ("canSerializeFMUstate", "true"),
+        ("providesDirectionalDerivative", "false"),
+    ] {
+        cs.push_attribute((k, v));
+    }
+    w.write_event(Event::Empty(cs))?;
+
+    let units = units_used(variables);
+    if !units.is_empty() {
+        w.write_event(Event::Start(BytesStart::new("UnitDefinitions")))?;
+        for u in &units {
+            let mut unit = BytesStart::new("Unit");
+            unit.push_attribute(("name", u.name));
+            w.write_event(Event::Start(unit))?;
+            let mut base = BytesStart::new("BaseUnit");
+            for (k, e) in [
+                ("kg", u.kg),
+                ("m", u.m),
+                ("s", u.s),
+                ("A", u.a),
+                ("K", u.k),
+                ("mol", u.mol),
+                ("cd", u.cd),
+                ("rad", u.rad),
+            ] {
+                if e != 0 {
+                    base.push_attribute((k, e.to_string().as_str()));
+                }
+            }
+            if u.factor != 1.0 {
+                base.push_attribute(("factor", real(u.factor)?.as_str()));
+            }
+            if u.offset != 0.0 {
+                base.push_attribute(("offset", real(u.offset)?.as_str()));
+            }
+            w.write_event(Event::Empty(base))?;
+            w.write_event(Event::End(BytesEnd::new("Unit")))?;
+        }
+        w.write_event(Event::End(BytesEnd::new("UnitDefinitions")))?;
+    }
+
+    w.write_event(Event::Start(BytesStart::new("LogCategories")))?;
+    let categories = Category::ALL
+        .iter()
+        .map(|c| (c.name(), c.description()))
+        .chain([(LOG_ALL, LOG_ALL_DESCRIPTION)]);
+    for (name, description) in categories {
+        let mut c = BytesStart::new("Category");
+        c.push_attribute(("name", name));
+        c.push_attribute(("description", description));
+        w.write_event(Event::Empty(c))?;
+    }
+    w.write_event(Event::End(BytesEnd::new("LogCategories")))?;
+
+    let de = &info.default_experiment;
+    let mut exp = BytesStart::new("DefaultExperiment");
+    exp.push_attribute(("startTime", real(de.start_time)?.as_str()));
+    exp.push_attribute(("stopTime", real(de.stop_time)?.as_str()));
+    if let Some(t) = de.tolerance {
+        exp.push_attribute(("tolerance", real(t)?.as_str()));
+    }
+    if let Some(h) = de.step_size {
+        exp.push_attribute(("stepSize", real(h)?.as_str()));
+    }
+    w.write_event(Event::Empty(exp))?;
+
+    w.write_event(Event::Start(BytesStart::new("ModelVariables")))?;
+    for (vr, v) in variables.iter().enumerate() {
+        w.write_event(Event::Comment(quick_xml::events::BytesText::new(&format!(
+            " index {} ",
+            vr + 1
+        ))))?;
+        let mut sv = BytesStart::new("ScalarVariable");
+        sv.push_attribute(("name", v.name.as_str()));
+        sv.push_attribute(("valueReference", vr.to_string().as_str()));
+        if !v.description.is_empty() {
+            sv.push_attribute(("description", v.description.as_str()));
+        }
+        sv.push_attribute(("causality", v.causality.name()));
+        sv.push_attribute(("variability", v.variability.name()));
+        if let Some(i) = v.initial {
+            sv.push_attribute(("initial", i.name()));
+        }
+        w.write_event(Event::Start(sv))?;
+        let mut ty = BytesStart::new(v.kind.scalar_type().name());
+        match &v.kind {
+            Kind::Real { unit, min, max, .. } => {
+                if let Some(u) = unit {
+                    ty.push_attribute(("unit", u.name));
+                }
+                if let Some(lo) = min {
+                    ty.push_attribute(("min", real(*lo)?.as_str()));
+                }
+                if let Some(hi) = max {
+                    ty.push_attribute(("max", real(*hi)?.as_str()));
+                }
+            }
+            Kind::Integer { min, max, .. } => {
+                if let Some(lo) = min {
+                    ty.push_attribute(("min", lo.to_string().as_str()));
+                }
+                if let Some(hi) = max {
+                    ty.push_attribute(("max", hi.to_string().as_str()));
+                }
+            }
+            Kind::Boolean { .. } | Kind::String { .. } => {}
+        }
+        if let Some(start) = start_value(v, defaults)? {
+            ty.push_attribute(("start", start.as_str()));
+        }
+        w.write_event(Event::Empty(ty))?;
+        w.write_event(Event::End(BytesEnd::new("ScalarVariable")))?;
+    }
+    w.write_event(Event::End(BytesEnd::new("ModelVariables")))?;
+
+    w.write_event(Event::Start(BytesStart::new("ModelStructure")))?;
+    // Outputs: every output. InitialUnknowns: outputs with initial approx/calculated and every
+    // calculatedParameter (FMI 2.0 section 2.2.8), ascending index. No `dependencies` attribute: the
+    // standard then assumes dependence on every known, which is true of a feed-through plant.
+    let outputs: Vec<usize> = (0..variables.len())
+        .filter(|&i| variables[i].causality == Causality::Output)
+        .collect();
+    let initial_unknowns: Vec<usize> = (0..variables.len())
+        .filter(|&i| {
+            let v = &variables[i];
+            (v.causality == Causality::Output
+                && matches!(v.initial, Some(Initial::Approx | Initial::Calculated)))
+                || v.causality == Causality::CalculatedParameter
+        })
+        .collect();
+    for (element, list) in [
+        ("Outputs", &outputs),
+        ("InitialUnknowns", &initial_unknowns),
+    ] {
+        if list.is_empty() {
+            continue;
+        }
+        w.write_event(Event::Start(BytesStart::new(element)))?;
+        for i in list {
+            let mut u = BytesStart::new("Unknown");
+            u.push_attribute(("index", (i + 1).to_string().as_str()));
+            w.write_event(Event::Empty(u))?;
+        }
+        w.write_event(Event::End(BytesEnd::new(element)))?;
+    }
+    w.write_event(Event::End(BytesEnd::new("ModelStructure")))?;
+    w.write_event(Event::End(BytesEnd::new("fmiModelDescription")))?;
+    let mut text = String::from_utf8(w.into_inner())
+        .map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))?;
+    text.push('\n');
+    Ok(text)
+}
+
+/// The drift check a model crate runs in a test: compare the code's modelDescription with the checked-in
+/// file at `path`; with the environment variable `UPDATE_MODEL_DESCRIPTION=1` rewrite the file instead.
+/// `Err` says how they differ and how to regenerate.
+pub fn check_model_description_file<M: Model>(path: &std::path::Path) -> Result<(), String> {
+    let described = Described::<M>::try_new()?;
+    let code = described.model_description_xml();
+    if std::env::var("UPDATE_MODEL_DESCRIPTION").as_deref() == Ok("1") {
+        if let Some(dir) = path.parent() {
+            std::fs::create_dir_all(dir)
+                .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        }
+        return std::fs::write(path, code)
+            .map_err(|e| format!("cannot write {}: {e}", path.display()));
+    }
+    let file = std::fs::read_to_string(path).map_err(|e| {
+        format!(
+            "cannot read {}: {e}; generate it with UPDATE_MODEL_DESCRIPTION=1 cargo test",
+            path.display()
+        )
+    })?;
+    if file == code {
+        return Ok(());
+    }
+    let first = file
+        .lines()
+        .zip(code.lines())
+        .position(|(a, b)| a != b)
+        .unwrap_or_else(|| file.lines().count().min(code.lines().count()));
+    Err(format!(
+        "{} differs from the code's variable table (first difference at line {}):\n  file: {}\n  code: {}\n\
+         regenerate it with UPDATE_MODEL_DESCRIPTION=1 cargo test and commit the file",
+        path.display(),
+        first + 1,
+        file.lines().nth(first).unwrap_or("<end of file>"),
+        code.lines().nth(first).unwrap_or("<end of file>")
+    ))
+}
