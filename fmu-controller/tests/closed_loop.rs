@@ -12,10 +12,11 @@ use support::{SETTLE_BAND_MM, run};
 const H_S: f64 = 1e-3;
 const T_END_S: f64 = 20.0;
 
-/// Lumped vertebra mass (t) the neuro-fuzzy loop needs at a 1 ms exchange: 10 kg. With the plant's
-/// 1 kg default the loop is a sampled-data unstable (it holds at a 0.25 ms step); at 10 kg it holds all
-/// cases for η from 0.5 to 2 /s, 5 kg is marginal (η = 2 fails case 5). See README.md.
-const NEURO_FUZZY_VERTEBRA_MASS_T: f64 = 1e-2;
+/// Lumped vertebra mass (t) the neuro-fuzzy loop needs at a 1 ms exchange: 50 kg. With the plant's 1 kg
+/// the loop is sampled-data unstable (it holds at a 0.25 ms step); 10 kg holds this exchange order for
+/// η from 0.5 to 2 /s but not a Jacobi master's (one step more delay); 50 kg holds both for η from 0.5 to
+/// 2 /s. See README.md.
+const NEURO_FUZZY_VERTEBRA_MASS_T: f64 = 5e-2;
 
 fn check_all_cases(
     make: &dyn Fn() -> Box<dyn fmu_controller::Controller>,

@@ -92,9 +92,16 @@ pub fn run_perturbed(
         .and_then(|v| v.parse().ok())
         .unwrap_or(0);
     let tail_from = steps.saturating_sub((1.0 / h_s).round() as usize);
+    // Tuning aid: CLOSED_LOOP_DELAY=1 feeds the plant the controller output of the previous
+    // measurement (what a Jacobi master that reads outputs before setting inputs does with a
+    // feed-through controller).
+    let delayed = std::env::var("CLOSED_LOOP_DELAY").as_deref() == Ok("1");
+    let mut previous = measurement(&plant, &state, &inputs);
     for k in 0..steps {
         let m = measurement(&plant, &state, &inputs);
-        inputs.activation = controller.activations(&m).expect("finite measurement");
+        let shown = if delayed { previous } else { m };
+        previous = m;
+        inputs.activation = controller.activations(&shown).expect("finite measurement");
         inputs.extra_load_n = extra_load_n(k as f64 * h_s);
         if let Err(e) = plant.advance(&mut state, &inputs, h_s) {
             result.failure = Some(e.to_string());
