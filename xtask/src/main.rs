@@ -1,5 +1,50 @@
 //! `cargo xtask dist | reproduce | test`: build and package the FMUs, run everything.
-fn main() {
-    eprintln!("xtask: not yet implemented");
-    std::process::exit(2);
+//!
+//! `cargo xtask` is an alias (see `.cargo/config.toml`) for `cargo run --quiet --package xtask --`.
+
+mod dist;
+mod fmus;
+mod process;
+mod reproduce;
+mod test_suite;
+mod venv;
+mod workspace;
+
+use std::process::ExitCode;
+
+const USAGE: &str = "\
+usage: cargo xtask <command>
+
+commands:
+  dist [--strict]   build the release cdylibs and write dist/<Id>.fmu for every FMU of the table
+                    (--strict: an FMU whose modelDescription or documentation is missing is an error
+                    instead of a loudly skipped entry)
+  reproduce         dist + release spine-cosim, run the paper's experiments, write results/report.md
+  test              fmt check, clippy -D warnings, Python venv, dist, cargo test, pytest (what CI runs)
+  help              this text";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let result = match args.as_slice() {
+        ["dist"] => dist::run(dist::Strictness::PerEntry).map(|_| ()),
+        ["dist", "--strict"] => dist::run(dist::Strictness::All).map(|_| ()),
+        ["reproduce"] => reproduce::run(),
+        ["test"] => test_suite::run(),
+        ["help"] | ["--help"] | ["-h"] => {
+            println!("{USAGE}");
+            Ok(())
+        }
+        _ => {
+            eprintln!("xtask: unknown arguments {args:?}\n\n{USAGE}");
+            return ExitCode::from(2);
+        }
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(error) => {
+            eprintln!("xtask: error: {error:#}");
+            ExitCode::FAILURE
+        }
+    }
 }

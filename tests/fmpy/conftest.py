@@ -1,0 +1,114 @@
+"""Shared fixtures of the fmpy harness: where the packaged FMUs are, and how a missing one fails.
+
+`cargo xtask dist` writes `dist/<Id>.fmu` for every FMU of its table and `dist/manifest.json`
+listing each FMU as "packaged" or (while an FMU is still being written) "skipped" with the files
+it lacks. A test asks for an FMU by model identifier, through `fmu_path(...)` or the fixtures
+below:
+
+- packaged and present: the path;
+- skipped by dist (not ready): the test is skipped with dist's reason;
+- otherwise missing (no dist run, deleted file, unknown identifier): the test FAILS when
+  SPINE_REQUIRE_PYTHON=1 (as in `cargo xtask test`), and is skipped with the reason otherwise.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+"""The repository root."""
+
+
+def dist_dir() -> Path:
+    """`$SPINE_DIST`, else `<repo>/dist`."""
+    return Path(os.environ.get("SPINE_DIST") or REPO / "dist")
+
+
+def required() -> bool:
+    """Whether missing tooling or FMUs are failures (SPINE_REQUIRE_PYTHON=1) rather than skips."""
+    return os.environ.get("SPINE_REQUIRE_PYTHON") == "1"
+
+
+def missing(reason: str):
+    """Fail (when required) or skip the current test, saying what is missing."""
+    if required():
+        pytest.fail(reason + " (SPINE_REQUIRE_PYTHON=1)", pytrace=False)
+    pytest.skip(reason)
+
+
+def load_manifest() -> dict | None:
+    """The parsed `dist/manifest.json`, or None when dist has not run."""
+    path = dist_dir() / "manifest.json"
+    if not path.is_file():
+        return None
+    return json.loads(path.read_text(encoding="utf-8"))
+
+
+def manifest_ids() -> list[str]:
+    """Model identifiers of every FMU in the manifest (packaged or skipped), in table order."""
+    manifest = load_manifest()
+    return [entry["id"] for entry in manifest["fmus"]] if manifest else []
+
+
+def fmu_path(model_id: str) -> Path:
+    """The path of `dist/<model_id>.fmu`, or skip/fail as the module docstring says."""
+    manifest = load_manifest()
+    if manifest is None:
+        missing(f"{dist_dir() / 'manifest.json'} not found: run `cargo xtask dist`")
+    entry = next((e for e in manifest["fmus"] if e["id"] == model_id), None)
+    if entry is None:
+        pytest.fail(
+            f"{model_id} is not in the FMU table of xtask/src/fmus.rs "
+            f"(dist/manifest.json lists {[e['id'] for e in manifest['fmus']]})",
+            pytrace=False,
+        )
+    if entry["status"] == "skipped":
+        pytest.skip(
+            f"cargo xtask dist did not package {model_id} (not ready): "
+            f"missing {' and '.join(entry['missing'])}"
+        )
+    path = dist_dir() / entry["file"]
+    if not path.is_file():
+        missing(f"{path} not found although dist/manifest.json lists it: run `cargo xtask dist`")
+    return path
+
+
+def pytest_generate_tests(metafunc):
+    """A test with a `model_id` argument runs once per FMU of the manifest."""
+    if "model_id" in metafunc.fixturenames:
+        ids = manifest_ids() or ["<no dist/manifest.json>"]
+        metafunc.parametrize("model_id", ids)
+
+
+@pytest.fixture
+def packaged_fmu(model_id) -> Path:
+    """The archive of the parametrised `model_id` (see `pytest_generate_tests`)."""
+    return fmu_path(model_id)
+
+
+@pytest.fixture
+def spine_plant_fmu() -> Path:
+    """`dist/SpinePlant.fmu`."""
+    return fmu_path("SpinePlant")
+
+
+@pytest.fixture
+def neuro_fuzzy_controller_fmu() -> Path:
+    """`dist/NeuroFuzzyController.fmu`."""
+    return fmu_path("NeuroFuzzyController")
+
+
+@pytest.fixture
+def pid_controller_fmu() -> Path:
+    """`dist/PidController.fmu`."""
+    return fmu_path("PidController")
+
+
+@pytest.fixture
+def repo_root() -> Path:
+    """The repository root."""
+    return REPO

@@ -1,0 +1,412 @@
+//! `cargo xtask dist`: build the release cdylibs and package `dist/<Id>.fmu` for every FMU.
+
+use std::fs::File;
+use std::io::{BufWriter, Read, Write};
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, bail, ensure};
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, DateTime, ZipArchive, ZipWriter};
+
+use crate::fmus::{FMUS, FmuSpec};
+use crate::{process, workspace};
+
+/// How missing packaging inputs are treated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Strictness {
+    /// Each table entry's `required` flag decides: required entries fail, others are skipped
+    /// with a loud warning.
+    PerEntry,
+    /// Every entry is required (`cargo xtask dist --strict`).
+    All,
+}
+
+/// What a dist run produced.
+#[derive(Debug, Default)]
+pub struct DistReport {
+    /// Model identifiers packaged into `dist/<id>.fmu`.
+    pub packaged: Vec<&'static str>,
+    /// Model identifiers skipped, each with the inputs it lacks.
+    pub skipped: Vec<(&'static str, Vec<String>)>,
+}
+
+/// The output directory, `<repo>/dist`.
+pub fn dist_dir() -> PathBuf {
+    workspace::root().join("dist")
+}
+
+/// Builds and packages every ready FMU; fails on a required FMU that is not ready.
+pub fn run(strictness: Strictness) -> Result<DistReport> {
+    let dist = dist_dir();
+    std::fs::create_dir_all(&dist).with_context(|| format!("creating {}", dist.display()))?;
+
+    let mut report = DistReport::default();
+    let mut ready: Vec<&FmuSpec> = Vec::new();
+    let mut errors = Vec::new();
+    for fmu in FMUS {
+        let missing = fmu.missing_inputs();
+        if missing.is_empty() {
+            ready.push(fmu);
+        } else if fmu.required || strictness == Strictness::All {
+            errors.push(format!("{} is missing {}", fmu.id, missing.join(" and ")));
+        } else {
+            warn_skipped(fmu.id, &missing);
+            let stale = dist.join(format!("{}.fmu", fmu.id));
+            if stale.exists() {
+                std::fs::remove_file(&stale)
+                    .with_context(|| format!("removing stale {}", stale.display()))?;
+            }
+            report.skipped.push((fmu.id, missing));
+        }
+    }
+    if !errors.is_empty() {
+        bail!("cannot package: {}", errors.join("; "));
+    }
+
+    if !ready.is_empty() {
+        let mut build = workspace::cargo();
+        build.args(["build", "--release"]);
+        for fmu in &ready {
+            build.args(["--package", fmu.package]);
+        }
+        process::run(&mut build)?;
+    }
+    let release = workspace::target_dir()?.join("release");
+    for fmu in ready {
+        let lib = release.join(fmu.lib_file);
+        ensure!(
+            lib.is_file(),
+            "{} was not built: expected {} after `cargo build --release --package {}`",
+            fmu.id,
+            lib.display(),
+            fmu.package
+        );
+        let archive = dist.join(format!("{}.fmu", fmu.id));
+        package(fmu, &lib, &archive)?;
+        println!("xtask: wrote {}", workspace::display(&archive));
+        report.packaged.push(fmu.id);
+    }
+    write_manifest(&dist, &report)?;
+    for (id, missing) in &report.skipped {
+        warn_skipped(id, missing);
+    }
+    Ok(report)
+}
+
+fn warn_skipped(id: &str, missing: &[String]) {
+    eprintln!(
+        "xtask: WARNING ******** {id}.fmu NOT PACKAGED: missing {} ********",
+        missing.join(" and ")
+    );
+}
+
+/// One file of an archive: its name inside the archive and where its bytes come from.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Entry {
+    /// Name inside the archive, forward slashes only.
+    pub name: String,
+    /// The file on disk.
+    pub source: PathBuf,
+    /// Whether to mark the file executable (the shared library).
+    pub executable: bool,
+}
+
+/// The entries of `<id>.fmu`: modelDescription.xml, the binary, and the documentation tree.
+pub fn entries(fmu: &FmuSpec, lib: &Path) -> Result<Vec<Entry>> {
+    let description = fmu.model_description();
+    check_model_description(fmu.id, &description)?;
+    let mut entries = vec![
+        Entry {
+            name: "modelDescription.xml".into(),
+            source: description,
+            executable: false,
+        },
+        Entry {
+            name: format!("binaries/linux64/{}.so", fmu.id),
+            source: lib.to_path_buf(),
+            executable: true,
+        },
+    ];
+    let docs = fmu.documentation_dir();
+    let mut files = Vec::new();
+    collect_files(&docs, &docs, &mut files)?;
+    files.sort();
+    ensure!(
+        files.iter().any(|(name, _)| name == "_main.html"),
+        "{} has no _main.html",
+        docs.display()
+    );
+    for (name, source) in files {
+        entries.push(Entry {
+            name: format!("documentation/{name}"),
+            source,
+            executable: false,
+        });
+    }
+    Ok(entries)
+}
+
+/// The model description must be FMI 2.0 and name `id` as its co-simulation model identifier.
+fn check_model_description(id: &str, path: &Path) -> Result<()> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    ensure!(
+        text.contains("fmiVersion=\"2.0\""),
+        "{} does not declare fmiVersion=\"2.0\"",
+        path.display()
+    );
+    ensure!(
+        text.contains(&format!("modelIdentifier=\"{id}\"")),
+        "{} does not declare modelIdentifier=\"{id}\" (the table of xtask/src/fmus.rs says {id})",
+        path.display()
+    );
+    Ok(())
+}
+
+/// Every file below `dir`, as (path relative to `base` with forward slashes, absolute path).
+fn collect_files(base: &Path, dir: &Path, out: &mut Vec<(String, PathBuf)>) -> Result<()> {
+    let listing = std::fs::read_dir(dir).with_context(|| format!("listing {}", dir.display()))?;
+    for item in listing {
+        let path = item
+            .with_context(|| format!("listing {}", dir.display()))?
+            .path();
+        if path.is_dir() {
+            collect_files(base, &path, out)?;
+            continue;
+        }
+        let relative = path.strip_prefix(base).expect("walked below base");
+        let mut parts = Vec::new();
+        for part in relative.components() {
+            let part = part
+                .as_os_str()
+                .to_str()
+                .with_context(|| format!("{} has a name that is not UTF-8", path.display()))?;
+            ensure!(
+                !part.contains('\\'),
+                "{} has a backslash in its name; archive names use forward slashes only",
+                path.display()
+            );
+            parts.push(part);
+        }
+        out.push((parts.join("/"), path));
+    }
+    Ok(())
+}
+
+/// Writes the archive of `fmu` to a temporary name beside `archive`, verifies it, and renames it
+/// into place.
+pub fn package(fmu: &FmuSpec, lib: &Path, archive: &Path) -> Result<()> {
+    let entries = entries(fmu, lib)?;
+    let temporary = archive.with_extension("fmu.tmp");
+    write_archive(&temporary, &entries)
+        .and_then(|()| verify_archive(&temporary, fmu.id, &entries))
+        .inspect_err(|_| {
+            std::fs::remove_file(&temporary).ok();
+        })
+        .with_context(|| format!("packaging {}", archive.display()))?;
+    std::fs::rename(&temporary, archive)
+        .with_context(|| format!("renaming {} to {}", temporary.display(), archive.display()))
+}
+
+/// Writes `entries` as a deflated zip archive with fixed timestamps (reproducible bytes).
+pub fn write_archive(path: &Path, entries: &[Entry]) -> Result<()> {
+    let file = File::create(path).with_context(|| format!("creating {}", path.display()))?;
+    let mut zip = ZipWriter::new(BufWriter::new(file));
+    for entry in entries {
+        ensure!(
+            !entry.name.contains('\\') && !entry.name.starts_with('/'),
+            "archive name {:?} must be relative with forward slashes",
+            entry.name
+        );
+        let options = SimpleFileOptions::default()
+            .compression_method(CompressionMethod::Deflated)
+            .last_modified_time(DateTime::default())
+            .unix_permissions(if entry.executable { 0o755 } else { 0o644 });
+        zip.start_file(entry.name.as_str(), options)?;
+        let bytes = std::fs::read(&entry.source)
+            .with_context(|| format!("reading {}", entry.source.display()))?;
+        zip.write_all(&bytes)?;
+    }
+    let mut writer = zip.finish()?;
+    writer.flush()?;
+    Ok(())
+}
+
+/// Reads the archive back: the same names in the same order, each byte-identical to its source,
+/// and the FMI layout (modelDescription.xml at the root, binaries/linux64/<id>.so,
+/// documentation/_main.html).
+pub fn verify_archive(path: &Path, id: &str, entries: &[Entry]) -> Result<()> {
+    let mut archive = ZipArchive::new(File::open(path)?)?;
+    ensure!(
+        archive.len() == entries.len(),
+        "{} holds {} files, expected {}",
+        path.display(),
+        archive.len(),
+        entries.len()
+    );
+    for (index, entry) in entries.iter().enumerate() {
+        let mut file = archive.by_index(index)?;
+        let name = file.name()?.into_owned();
+        ensure!(
+            name == entry.name,
+            "entry {index} is {name:?}, expected {:?}",
+            entry.name
+        );
+        let mut bytes = Vec::new();
+        file.read_to_end(&mut bytes)?;
+        ensure!(
+            bytes == std::fs::read(&entry.source)?,
+            "{} in the archive differs from {}",
+            entry.name,
+            entry.source.display()
+        );
+    }
+    for required in [
+        "modelDescription.xml".to_string(),
+        format!("binaries/linux64/{id}.so"),
+        "documentation/_main.html".to_string(),
+    ] {
+        ensure!(
+            archive.index_for_name(&required).is_some(),
+            "{} lacks {required}",
+            path.display()
+        );
+    }
+    Ok(())
+}
+
+/// Writes `dist/manifest.json`: every FMU of the table, packaged or skipped (and why). The Rust
+/// and Python tests read it to tell a skipped FMU from a missing one.
+fn write_manifest(dist: &Path, report: &DistReport) -> Result<()> {
+    let mut fmus = Vec::new();
+    for fmu in FMUS {
+        if report.packaged.contains(&fmu.id) {
+            fmus.push(serde_json::json!({
+                "id": fmu.id,
+                "status": "packaged",
+                "file": format!("{}.fmu", fmu.id),
+                "package": fmu.package,
+                "crate_dir": fmu.crate_dir,
+            }));
+        } else if let Some((_, missing)) = report.skipped.iter().find(|(id, _)| *id == fmu.id) {
+            fmus.push(serde_json::json!({
+                "id": fmu.id,
+                "status": "skipped",
+                "missing": missing,
+                "package": fmu.package,
+                "crate_dir": fmu.crate_dir,
+            }));
+        }
+    }
+    let text = serde_json::to_string_pretty(&serde_json::json!({ "fmus": fmus }))?;
+    let path = dist.join("manifest.json");
+    let temporary = dist.join("manifest.json.tmp");
+    std::fs::write(&temporary, text + "\n")
+        .with_context(|| format!("writing {}", temporary.display()))?;
+    std::fs::rename(&temporary, &path).with_context(|| format!("writing {}", path.display()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn file(dir: &Path, name: &str, bytes: &[u8]) -> PathBuf {
+        let path = dir.join(name);
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(&path, bytes).unwrap();
+        path
+    }
+
+    #[test]
+    fn archive_round_trips_and_has_the_fmi_layout() {
+        let dir = tempfile::tempdir().unwrap();
+        let entries = vec![
+            Entry {
+                name: "modelDescription.xml".into(),
+                source: file(dir.path(), "md.xml", b"<fmiModelDescription/>"),
+                executable: false,
+            },
+            Entry {
+                name: "binaries/linux64/M.so".into(),
+                source: file(dir.path(), "libm.so", &[0x7f, b'E', b'L', b'F', 0, 1, 2]),
+                executable: true,
+            },
+            Entry {
+                name: "documentation/_main.html".into(),
+                source: file(dir.path(), "docs/_main.html", b"<html></html>"),
+                executable: false,
+            },
+        ];
+        let archive = dir.path().join("M.fmu");
+        write_archive(&archive, &entries).unwrap();
+        verify_archive(&archive, "M", &entries).unwrap();
+        // A different identifier's binary is not there: verification must say so.
+        let error = verify_archive(&archive, "Other", &entries).unwrap_err();
+        assert!(
+            error.to_string().contains("binaries/linux64/Other.so"),
+            "{error}"
+        );
+        // Same inputs, same bytes (fixed timestamps).
+        let again = dir.path().join("M2.fmu");
+        write_archive(&again, &entries).unwrap();
+        assert_eq!(
+            std::fs::read(&archive).unwrap(),
+            std::fs::read(&again).unwrap()
+        );
+    }
+
+    #[test]
+    fn verification_catches_a_changed_source() {
+        let dir = tempfile::tempdir().unwrap();
+        let source = file(dir.path(), "a.txt", b"one");
+        let entries = vec![Entry {
+            name: "a.txt".into(),
+            source: source.clone(),
+            executable: false,
+        }];
+        let archive = dir.path().join("A.fmu");
+        write_archive(&archive, &entries).unwrap();
+        std::fs::write(&source, b"two").unwrap();
+        let error = verify_archive(&archive, "A", &entries).unwrap_err();
+        assert!(error.to_string().contains("differs"), "{error}");
+    }
+
+    #[test]
+    fn backslash_names_are_refused() {
+        let dir = tempfile::tempdir().unwrap();
+        let entries = vec![Entry {
+            name: "documentation\\_main.html".into(),
+            source: file(dir.path(), "x.html", b"x"),
+            executable: false,
+        }];
+        assert!(write_archive(&dir.path().join("B.fmu"), &entries).is_err());
+    }
+
+    #[test]
+    fn documentation_tree_is_collected_with_forward_slashes() {
+        let dir = tempfile::tempdir().unwrap();
+        file(dir.path(), "_main.html", b"x");
+        file(dir.path(), "figures/a/plot.png", b"y");
+        let mut files = Vec::new();
+        collect_files(dir.path(), dir.path(), &mut files).unwrap();
+        files.sort();
+        let names: Vec<&str> = files.iter().map(|(n, _)| n.as_str()).collect();
+        assert_eq!(names, ["_main.html", "figures/a/plot.png"]);
+    }
+
+    #[test]
+    fn model_description_must_name_the_identifier() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = file(
+            dir.path(),
+            "modelDescription.xml",
+            br#"<fmiModelDescription fmiVersion="2.0"><CoSimulation modelIdentifier="A"/></fmiModelDescription>"#,
+        );
+        check_model_description("A", &path).unwrap();
+        let error = check_model_description("B", &path).unwrap_err();
+        assert!(
+            error.to_string().contains("modelIdentifier=\"B\""),
+            "{error}"
+        );
+    }
+}

@@ -1,0 +1,115 @@
+//! The one table of the FMUs this repository ships, and whether each is ready to package.
+
+use std::path::PathBuf;
+
+use crate::workspace;
+
+/// One FMU of the table: where its code, description and documentation live.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct FmuSpec {
+    /// The FMI model identifier, also the archive name (`dist/<id>.fmu`) and the binary's stem.
+    pub id: &'static str,
+    /// The cargo package of the cdylib.
+    pub package: &'static str,
+    /// The file name cargo gives the built library (`lib<package with _>.so`).
+    pub lib_file: &'static str,
+    /// The crate directory, relative to the repository root (holds `documentation/`).
+    pub crate_dir: &'static str,
+    /// When true, a missing modelDescription or documentation fails `cargo xtask dist`; when false
+    /// the entry is skipped with a loud warning (only while the FMU is being written).
+    pub required: bool,
+}
+
+/// Every FMU packaged by `cargo xtask dist`, in packaging order.
+pub const FMUS: &[FmuSpec] = &[
+    FmuSpec {
+        id: "SpinePlant",
+        package: "spine-plant-fmu",
+        lib_file: "libspine_plant_fmu.so",
+        crate_dir: "fmu-plant/fmu",
+        required: false,
+    },
+    FmuSpec {
+        id: "NeuroFuzzyController",
+        package: "neuro-fuzzy-controller-fmu",
+        lib_file: "libneuro_fuzzy_controller_fmu.so",
+        crate_dir: "fmu-controller/fmu",
+        required: false,
+    },
+    FmuSpec {
+        id: "PidController",
+        package: "pid-controller-fmu",
+        lib_file: "libpid_controller_fmu.so",
+        crate_dir: "fmu-pid",
+        required: false,
+    },
+];
+
+impl FmuSpec {
+    /// The checked-in, generated `modelDescription/<id>/modelDescription.xml`.
+    pub fn model_description(&self) -> PathBuf {
+        workspace::root()
+            .join("modelDescription")
+            .join(self.id)
+            .join("modelDescription.xml")
+    }
+
+    /// The `<crate_dir>/documentation/` directory, copied whole into the archive.
+    pub fn documentation_dir(&self) -> PathBuf {
+        workspace::root().join(self.crate_dir).join("documentation")
+    }
+
+    /// The documentation's entry page, which FMI 2.0 names `documentation/_main.html`.
+    pub fn documentation_main(&self) -> PathBuf {
+        self.documentation_dir().join("_main.html")
+    }
+
+    /// The inputs of packaging that do not exist yet (empty when the FMU is ready), as paths
+    /// relative to the repository root.
+    pub fn missing_inputs(&self) -> Vec<String> {
+        [self.model_description(), self.documentation_main()]
+            .into_iter()
+            .filter(|path| !path.is_file())
+            .map(|path| workspace::display(&path))
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The lib file name must be the one cargo derives from the package name, and the crate
+    /// directory's manifest must name that package and build a cdylib.
+    #[test]
+    fn table_matches_the_workspace_manifests() {
+        for fmu in FMUS {
+            let expected = format!("lib{}.so", fmu.package.replace('-', "_"));
+            assert_eq!(fmu.lib_file, expected, "lib file of {}", fmu.id);
+            let manifest_path = workspace::root().join(fmu.crate_dir).join("Cargo.toml");
+            let manifest = std::fs::read_to_string(&manifest_path)
+                .unwrap_or_else(|e| panic!("{}: {e}", manifest_path.display()));
+            assert!(
+                manifest.contains(&format!("name = \"{}\"", fmu.package)),
+                "{} does not declare package {}",
+                manifest_path.display(),
+                fmu.package
+            );
+            assert!(
+                manifest.contains("\"cdylib\""),
+                "{} does not build a cdylib",
+                manifest_path.display()
+            );
+        }
+    }
+
+    #[test]
+    fn identifiers_and_packages_are_unique() {
+        for (i, a) in FMUS.iter().enumerate() {
+            for b in &FMUS[i + 1..] {
+                assert_ne!(a.id, b.id);
+                assert_ne!(a.package, b.package);
+            }
+        }
+    }
+}

@@ -1,0 +1,154 @@
+//! Running child processes: echo the command, check its status, and count the tests it reports.
+
+use std::io::{BufRead, BufReader, Write};
+use std::process::{Command, ExitStatus, Stdio};
+
+use anyhow::{Context, Result, bail};
+
+/// A command line as a person would type it (for messages).
+pub fn describe(command: &Command) -> String {
+    let mut text = command.get_program().to_string_lossy().into_owned();
+    for arg in command.get_args() {
+        text.push(' ');
+        text.push_str(&arg.to_string_lossy());
+    }
+    text
+}
+
+/// Runs `command` with inherited stdio; an error names the command when it fails to start or
+/// exits unsuccessfully.
+pub fn run(command: &mut Command) -> Result<()> {
+    let status = status(command)?;
+    if !status.success() {
+        bail!("`{}` failed ({status})", describe(command));
+    }
+    Ok(())
+}
+
+/// Runs `command` with inherited stdio and returns its exit status.
+pub fn status(command: &mut Command) -> Result<ExitStatus> {
+    println!("xtask: $ {}", describe(command));
+    command
+        .status()
+        .with_context(|| format!("could not start `{}`", describe(command)))
+}
+
+/// Test counts gathered from the closing lines of cargo test and pytest.
+#[derive(Debug, Default, Clone, Copy, PartialEq, Eq)]
+pub struct TestCounts {
+    /// Tests that passed.
+    pub passed: u64,
+    /// Tests that failed (pytest's errors included).
+    pub failed: u64,
+    /// Tests ignored (cargo) or skipped (pytest).
+    pub skipped: u64,
+}
+
+impl TestCounts {
+    /// Adds the counts of `other`.
+    pub fn add(&mut self, other: TestCounts) {
+        self.passed += other.passed;
+        self.failed += other.failed;
+        self.skipped += other.skipped;
+    }
+
+    /// Counts from one line of output, if it is a closing line of cargo test
+    /// (`test result: ok. 3 passed; 0 failed; 1 ignored; ...`) or of pytest
+    /// (`==== 1 failed, 2 passed, 1 skipped in 0.12s ====`).
+    pub fn from_line(line: &str) -> Option<TestCounts> {
+        let line = line.trim();
+        let body = if let Some(rest) = line.strip_prefix("test result: ") {
+            rest
+        } else if line.starts_with('=') && line.ends_with('=') && line.contains(" in ") {
+            line.trim_matches('=').trim()
+        } else {
+            return None;
+        };
+        let mut counts = TestCounts::default();
+        let mut found = false;
+        let words: Vec<&str> = body
+            .split(|c: char| c == ',' || c == ';' || c.is_whitespace())
+            .filter(|w| !w.is_empty())
+            .collect();
+        for pair in words.windows(2) {
+            let Ok(n) = pair[0].parse::<u64>() else {
+                continue;
+            };
+            let slot = match pair[1] {
+                "passed" => &mut counts.passed,
+                "failed" | "error" | "errors" => &mut counts.failed,
+                "ignored" | "skipped" => &mut counts.skipped,
+                _ => continue,
+            };
+            *slot += n;
+            found = true;
+        }
+        found.then_some(counts)
+    }
+}
+
+/// Runs `command` with its stdout echoed line by line (stderr inherited) and returns its exit
+/// status and the test counts of the closing lines it printed.
+pub fn run_counting(command: &mut Command) -> Result<(ExitStatus, TestCounts)> {
+    println!("xtask: $ {}", describe(command));
+    let mut child = command
+        .stdout(Stdio::piped())
+        .spawn()
+        .with_context(|| format!("could not start `{}`", describe(command)))?;
+    let stdout = child
+        .stdout
+        .take()
+        .context("child stdout was not captured")?;
+    let mut counts = TestCounts::default();
+    let mut out = std::io::stdout().lock();
+    for line in BufReader::new(stdout).lines() {
+        let line = line.context("reading the child's output")?;
+        writeln!(out, "{line}").ok();
+        if let Some(found) = TestCounts::from_line(&line) {
+            counts.add(found);
+        }
+    }
+    drop(out);
+    let status = child.wait().context("waiting for the child")?;
+    Ok((status, counts))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_cargo_test_closing_line() {
+        let line = "test result: ok. 12 passed; 0 failed; 2 ignored; 0 measured; 0 filtered out; finished in 0.31s";
+        assert_eq!(
+            TestCounts::from_line(line),
+            Some(TestCounts {
+                passed: 12,
+                failed: 0,
+                skipped: 2
+            })
+        );
+        let failed = "test result: FAILED. 1 passed; 3 failed; 0 ignored; 0 measured; 0 filtered out; finished in 0.01s";
+        assert_eq!(TestCounts::from_line(failed).map(|c| c.failed), Some(3));
+    }
+
+    #[test]
+    fn parses_pytest_closing_line() {
+        let line = "=========== 1 failed, 7 passed, 2 skipped, 1 error in 3.20s ===========";
+        assert_eq!(
+            TestCounts::from_line(line),
+            Some(TestCounts {
+                passed: 7,
+                failed: 2,
+                skipped: 2
+            })
+        );
+    }
+
+    #[test]
+    fn ignores_other_lines() {
+        assert_eq!(TestCounts::from_line("test foo ... ok"), None);
+        assert_eq!(TestCounts::from_line("=== test session starts ==="), None);
+        assert_eq!(TestCounts::from_line("running 3 tests"), None);
+    }
+}

@@ -1,0 +1,223 @@
+//! `cargo xtask test`: every check CI runs, in order, with a summary naming any failed stage.
+
+use std::path::Path;
+use std::time::Instant;
+
+use anyhow::{Result, bail};
+
+use crate::process::{self, TestCounts};
+use crate::venv::{self, Venv};
+use crate::{dist, workspace};
+
+/// How a stage ended.
+enum Outcome {
+    Passed(String),
+    Failed(String),
+    NotRun(String),
+}
+
+struct Stage {
+    name: &'static str,
+    outcome: Outcome,
+    seconds: f64,
+}
+
+/// Runs fmt check, clippy, venv, dist, cargo test and pytest; fails naming every failed stage.
+pub fn run() -> Result<()> {
+    let started = Instant::now();
+    let mut stages = Vec::new();
+    let mut counts = TestCounts::default();
+
+    stages.push(timed("fmt", || {
+        let mut fmt = workspace::cargo();
+        fmt.args(["fmt", "--all", "--", "--check"]);
+        process::run(&mut fmt).map(|()| String::new())
+    }));
+    stages.push(timed("clippy", || {
+        let mut clippy = workspace::cargo();
+        clippy.args([
+            "clippy",
+            "--workspace",
+            "--all-targets",
+            "--",
+            "-D",
+            "warnings",
+        ]);
+        process::run(&mut clippy).map(|()| String::new())
+    }));
+
+    let mut venv: Option<Venv> = None;
+    stages.push(timed("venv", || {
+        let made = venv::ensure()?;
+        let note = if made.reused { "reused" } else { "created" };
+        venv = Some(made);
+        Ok(note.to_string())
+    }));
+
+    let mut dist_ok = false;
+    let mut skipped_fmus = Vec::new();
+    stages.push(timed("dist", || {
+        let report = dist::run(dist::Strictness::PerEntry)?;
+        dist_ok = true;
+        skipped_fmus = report.skipped.iter().map(|(id, _)| *id).collect();
+        let mut note = format!("packaged: {}", list(&report.packaged));
+        if !report.skipped.is_empty() {
+            note.push_str(&format!(
+                "; NOT PACKAGED (not ready): {}",
+                list(&skipped_fmus)
+            ));
+        }
+        Ok(note)
+    }));
+
+    let needs = |venv: &Option<Venv>| -> Option<String> {
+        let mut missing = Vec::new();
+        if venv.is_none() {
+            missing.push("venv");
+        }
+        if !dist_ok {
+            missing.push("dist");
+        }
+        (!missing.is_empty()).then(|| format!("needs {}", missing.join(" and ")))
+    };
+
+    match (needs(&venv), &venv) {
+        (None, Some(venv)) => stages.push(timed("cargo test", || {
+            let mut test = workspace::cargo();
+            test.args(["test", "--workspace"]);
+            set_test_env(&mut test, venv);
+            let (status, found) = process::run_counting(&mut test)?;
+            counts.add(found);
+            if !status.success() {
+                bail!("`cargo test --workspace` failed ({status})");
+            }
+            Ok(describe_counts(found))
+        })),
+        (reason, _) => stages.push(not_run("cargo test", reason)),
+    }
+
+    match (needs(&venv), &venv) {
+        (None, Some(venv)) => stages.push(timed("pytest", || {
+            let suite = workspace::root().join("tests/fmpy");
+            if count_test_files(&suite)? == 0 {
+                bail!("no test_*.py in {}", workspace::display(&suite));
+            }
+            let mut pytest = std::process::Command::new(&venv.python);
+            pytest
+                .current_dir(workspace::root())
+                .args(["-m", "pytest", "tests/fmpy", "-ra"]);
+            set_test_env(&mut pytest, venv);
+            let (status, found) = process::run_counting(&mut pytest)?;
+            counts.add(found);
+            match status.code() {
+                Some(0) => Ok(describe_counts(found)),
+                Some(5) => bail!("pytest collected no tests (exit 5) although test files exist"),
+                _ => bail!("pytest failed ({status})"),
+            }
+        })),
+        (reason, _) => stages.push(not_run("pytest", reason)),
+    }
+
+    print_summary(
+        &stages,
+        started.elapsed().as_secs_f64(),
+        counts,
+        &skipped_fmus,
+    );
+    let failed: Vec<&str> = stages
+        .iter()
+        .filter(|s| !matches!(s.outcome, Outcome::Passed(_)))
+        .map(|s| s.name)
+        .collect();
+    if failed.is_empty() {
+        Ok(())
+    } else {
+        bail!("`cargo xtask test` FAILED at: {}", failed.join(", "))
+    }
+}
+
+/// The environment of the Rust and Python tests: Python tooling and packaged FMUs are required
+/// (tests fail rather than skip), and where to find them.
+fn set_test_env(command: &mut std::process::Command, venv: &Venv) {
+    command
+        .env("SPINE_REQUIRE_PYTHON", "1")
+        .env("SPINE_VENV", &venv.dir)
+        .env("FMI2_HEADERS_DIR", &venv.fmi2_headers)
+        .env("SPINE_DIST", dist::dist_dir());
+}
+
+fn timed(name: &'static str, body: impl FnOnce() -> Result<String>) -> Stage {
+    println!("\nxtask: ===== stage {name} =====");
+    let started = Instant::now();
+    let outcome = match body() {
+        Ok(note) => Outcome::Passed(note),
+        Err(error) => {
+            eprintln!("xtask: stage {name} FAILED: {error:#}");
+            Outcome::Failed(format!("{error:#}"))
+        }
+    };
+    Stage {
+        name,
+        outcome,
+        seconds: started.elapsed().as_secs_f64(),
+    }
+}
+
+fn not_run(name: &'static str, reason: Option<String>) -> Stage {
+    let reason = reason.unwrap_or_else(|| "a stage it needs failed".into());
+    println!("\nxtask: ===== stage {name}: not run ({reason}) =====");
+    Stage {
+        name,
+        outcome: Outcome::NotRun(reason),
+        seconds: 0.0,
+    }
+}
+
+fn count_test_files(dir: &Path) -> Result<usize> {
+    let mut n = 0;
+    for item in std::fs::read_dir(dir)? {
+        let name = item?.file_name();
+        let name = name.to_string_lossy();
+        if name.starts_with("test_") && name.ends_with(".py") {
+            n += 1;
+        }
+    }
+    Ok(n)
+}
+
+fn list(ids: &[&str]) -> String {
+    if ids.is_empty() {
+        "none".into()
+    } else {
+        ids.join(", ")
+    }
+}
+
+fn describe_counts(c: TestCounts) -> String {
+    format!(
+        "{} passed, {} failed, {} skipped",
+        c.passed, c.failed, c.skipped
+    )
+}
+
+fn print_summary(stages: &[Stage], seconds: f64, counts: TestCounts, skipped_fmus: &[&str]) {
+    println!("\nxtask: ===== summary of `cargo xtask test` ({seconds:.0} s) =====");
+    for stage in stages {
+        let (word, note) = match &stage.outcome {
+            Outcome::Passed(note) => ("ok", note.as_str()),
+            Outcome::Failed(why) => ("FAILED", why.as_str()),
+            Outcome::NotRun(why) => ("NOT RUN", why.as_str()),
+        };
+        println!(
+            "  {:<11} {:<8} {:>7.1} s  {}",
+            stage.name, word, stage.seconds, note
+        );
+    }
+    for id in skipped_fmus {
+        println!("  WARNING: {id}.fmu was not packaged (not ready); its tests were skipped");
+    }
+    println!(
+        "tests: {} passed, {} failed, {} skipped",
+        counts.passed, counts.failed, counts.skipped
+    );
+}
