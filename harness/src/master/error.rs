@@ -1,0 +1,49 @@
+//! Errors of setting up or running a co-simulation.
+
+use crate::fmi::{FmiError, Status};
+use crate::ssp::SystemError;
+
+/// Why a co-simulation could not be set up or run.
+#[derive(Debug, thiserror::Error)]
+pub enum MasterError {
+    /// The system (files, connections, parameters) is wrong.
+    #[error(transparent)]
+    System(#[from] SystemError),
+    /// An FMU call failed outside the stepping loop (instantiation, initialisation, ...).
+    #[error(transparent)]
+    Fmi(#[from] FmiError),
+    /// The experiment's times or settings are invalid.
+    #[error("invalid experiment: {0}")]
+    Experiment(String),
+    /// Writing results failed.
+    #[error("{path}: cannot write results: {source}")]
+    Results {
+        /// The results file.
+        path: String,
+        /// The reason.
+        source: std::io::Error,
+    },
+}
+
+/// A step that an FMU did not complete: the run stopped there.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepFailure {
+    /// The instance whose fmi2DoStep failed (or whose output could not be read).
+    pub instance: String,
+    /// The communication point the step started from (s).
+    pub time: f64,
+    /// What the FMU returned.
+    pub status: Status,
+    /// The FMU's last logged message, or the master's description.
+    pub reason: String,
+}
+
+impl std::fmt::Display for StepFailure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} stopped the run at t = {} s with {}: {}",
+            self.instance, self.time, self.status, self.reason
+        )
+    }
+}

@@ -1,0 +1,31 @@
+//! The built-in spine system: the plant FMU and one controller FMU, connected by identical
+//! variable names, output to input (`node.Li.z` plant → controller, `muscle.*.activation`
+//! controller → plant). The master knows nothing else about spines.
+
+use std::path::Path;
+
+use super::system::{Component, ParameterBinding, System, Wiring};
+
+/// Instance name of the plant in the spine system.
+pub const PLANT: &str = "plant";
+/// Instance name of the controller in the spine system.
+pub const CONTROLLER: &str = "controller";
+
+/// The spine system of `plant` and `controller` FMU files with the given parameter values.
+pub fn spine_system(plant: &Path, controller: &Path, parameters: Vec<ParameterBinding>) -> System {
+    System {
+        name: "spine".into(),
+        components: vec![
+            Component {
+                name: PLANT.into(),
+                source: plant.to_path_buf(),
+            },
+            Component {
+                name: CONTROLLER.into(),
+                source: controller.to_path_buf(),
+            },
+        ],
+        wiring: Wiring::IdenticalNames,
+        parameters,
+    }
+}
