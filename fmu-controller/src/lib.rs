@@ -9,6 +9,10 @@
 
 pub mod controller;
 pub mod error;
+#[cfg(feature = "fmi")]
+mod fmi_impls;
+#[cfg(feature = "fmi")]
+pub mod fmi_model;
 pub mod measurement;
 pub mod names;
 pub mod neuro_fuzzy;

@@ -1,0 +1,191 @@
+//! The two controller cores as [`FmiController`]s: identity, parameters, state and diagnostic outputs.
+
+use crate::error::ControllerError;
+use crate::fmi_model::{DiagnosticSpec, FmiController, Identity};
+use crate::measurement::Measurement;
+use crate::names::{LEVEL_NAMES, MUSCLE_NAMES};
+use crate::{
+    NeuroFuzzyController, NeuroFuzzyParams, NeuroFuzzyState, PidController, PidParams, PidState,
+};
+
+impl FmiController for NeuroFuzzyController {
+    type Params = NeuroFuzzyParams;
+    type State = NeuroFuzzyState;
+
+    fn identity() -> Identity {
+        Identity {
+            model_name: "NeuroFuzzyController",
+            model_identifier: "NeuroFuzzyController",
+            description: "Ten SISO fuzzy neuro-controllers with emotional-learning critics (Sharifzadeh-Kermani \
+                          et al. 2020, Eqs. 5-10), one per trunk muscle, driving the lumbar spine's lateral \
+                          posture to its targets",
+        }
+    }
+
+    fn from_params(params: NeuroFuzzyParams) -> Result<Self, ControllerError> {
+        NeuroFuzzyController::new(params)
+    }
+
+    fn parameters(&self) -> &NeuroFuzzyParams {
+        self.params()
+    }
+
+    fn set_parameters(&mut self, params: NeuroFuzzyParams) -> Result<(), ControllerError> {
+        self.set_params(params)
+    }
+
+    fn state_copy(&self) -> NeuroFuzzyState {
+        self.state().clone()
+    }
+
+    fn restore_state(&mut self, state: NeuroFuzzyState) -> Result<(), ControllerError> {
+        self.set_state(state)
+    }
+
+    fn diagnostic_specs() -> Vec<DiagnosticSpec> {
+        let mut specs = Vec::new();
+        for m in MUSCLE_NAMES {
+            specs.push(DiagnosticSpec {
+                name: format!("controller.{m}.r_e"),
+                unit: "mm",
+                description: format!(
+                    "critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle {m}'s controller"
+                ),
+            });
+            specs.push(DiagnosticSpec {
+                name: format!("controller.{m}.error_integral"),
+                unit: "mm.s",
+                description: format!("error integral int(e) dt of muscle {m}'s controller"),
+            });
+            specs.push(DiagnosticSpec {
+                name: format!("controller.{m}.cost"),
+                unit: "1",
+                description: format!("cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle {m}'s controller"),
+            });
+        }
+        specs
+    }
+
+    fn diagnostic_values(&self, m: &Measurement) -> Result<Vec<f64>, ControllerError> {
+        Ok(self
+            .diagnostics(m)?
+            .iter()
+            .flat_map(|d| [d.r_e_mm, d.error_integral_mm_s, d.cost])
+            .collect())
+    }
+}
+
+impl FmiController for PidController {
+    type Params = PidParams;
+    type State = PidState;
+
+    fn identity() -> Identity {
+        Identity {
+            model_name: "PidController",
+            model_identifier: "PidController",
+            description: "One PID loop per lumbar level driving the left or the right muscle (never both), \
+                          a conventional alternative to the NeuroFuzzyController on the same ports",
+        }
+    }
+
+    fn from_params(params: PidParams) -> Result<Self, ControllerError> {
+        PidController::new(params)
+    }
+
+    fn parameters(&self) -> &PidParams {
+        self.params()
+    }
+
+    fn set_parameters(&mut self, params: PidParams) -> Result<(), ControllerError> {
+        self.set_params(params)
+    }
+
+    fn state_copy(&self) -> PidState {
+        self.state().clone()
+    }
+
+    fn restore_state(&mut self, state: PidState) -> Result<(), ControllerError> {
+        self.set_state(state)
+    }
+
+    fn diagnostic_specs() -> Vec<DiagnosticSpec> {
+        let mut specs = Vec::new();
+        for l in LEVEL_NAMES {
+            specs.push(DiagnosticSpec {
+                name: format!("controller.{l}.command"),
+                unit: "1",
+                description: format!(
+                    "unclipped command u = Kp e + Ki int(e) + Kd de/dt of level {l} (> 0: right muscle, < 0: left)"
+                ),
+            });
+            specs.push(DiagnosticSpec {
+                name: format!("controller.{l}.error_integral"),
+                unit: "mm.s",
+                description: format!(
+                    "error integral int(e) dt of level {l} (frozen while saturated)"
+                ),
+            });
+        }
+        specs
+    }
+
+    fn diagnostic_values(&self, m: &Measurement) -> Result<Vec<f64>, ControllerError> {
+        let u = self.commands(m)?;
+        let integral = self.state().error_integral_mm_s;
+        Ok((0..5).flat_map(|l| [u[l], integral[l]]).collect())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi_model::unit_of;
+    use crate::param_spec::ParameterSet;
+
+    #[test]
+    fn every_unit_symbol_is_defined() {
+        let params = NeuroFuzzyParams::specs()
+            .iter()
+            .chain(PidParams::specs())
+            .map(|s| s.unit);
+        let diags = NeuroFuzzyController::diagnostic_specs()
+            .into_iter()
+            .chain(PidController::diagnostic_specs())
+            .map(|d| d.unit);
+        for unit in params.chain(diags) {
+            assert!(
+                unit_of(unit).is_some(),
+                "unit {unit:?} has no FMI definition"
+            );
+        }
+    }
+
+    #[test]
+    fn every_parameter_reads_back_and_defaults_are_valid() {
+        let nf = NeuroFuzzyParams::default();
+        for s in NeuroFuzzyParams::specs() {
+            assert_eq!(nf.get(s.name).unwrap(), s.default);
+        }
+        let pid = PidParams::default();
+        for s in PidParams::specs() {
+            assert_eq!(pid.get(s.name).unwrap(), s.default);
+        }
+        NeuroFuzzyController::from_params(nf).unwrap();
+        PidController::from_params(pid).unwrap();
+    }
+
+    #[test]
+    fn diagnostics_match_their_specs_in_length() {
+        let m = Measurement::at_rest(crate::names::TABLE2_TARGET_Z_MM);
+        let nf = NeuroFuzzyController::from_params(NeuroFuzzyParams::default()).unwrap();
+        assert_eq!(
+            nf.diagnostic_values(&m).unwrap().len(),
+            NeuroFuzzyController::diagnostic_specs().len()
+        );
+        let pid = PidController::from_params(PidParams::default()).unwrap();
+        assert_eq!(
+            pid.diagnostic_values(&m).unwrap().len(),
+            PidController::diagnostic_specs().len()
+        );
+    }
+}

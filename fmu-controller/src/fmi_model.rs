@@ -1,0 +1,349 @@
+//! The FMI model of any controller core (feature `fmi`): one generic [`ControllerFmu`] over the
+//! [`FmiController`] trait, so that both controller FMUs have exactly the same ports (the swap contract of
+//! the architecture page) and differ only in their parameters and diagnostic outputs.
+//!
+//! Variables, in value-reference order: the controller's parameters (from its [`ParamSpec`] table; all
+//! tunable except the structural ones), the inputs `node.Li.z` (mm, start = Table 2) and `node.Li.z_dot`
+//! (mm/s, start 0), the outputs `muscle.<Li_side>.activation` (1), then the controller's diagnostic outputs.
+//! The outputs are direct feed-through of the inputs: α(t) = α(state(t), inputs(t)).
+//!
+//! The FMU state (`fmi2GetFMUstate` / serialisation) is the whole model: parameters, inputs and the
+//! controller's state, serialised as JSON with exact float round trip.
+
+use crate::controller::Controller;
+use crate::error::ControllerError;
+use crate::measurement::Measurement;
+use crate::names::{LEVEL_NAMES, MUSCLE_NAMES, TABLE2_TARGET_Z_MM};
+use crate::param_spec::{ParamKind, ParamSpec, ParameterSet};
+use fmi_export::units::{self, Unit};
+use fmi_export::{Context, DefaultExperiment, Model, ModelError, ModelInfo, Variable};
+use serde::de::DeserializeOwned;
+use serde::{Deserialize, Serialize};
+
+/// Name, identifier and description of a controller FMU.
+#[derive(Clone, Copy, Debug)]
+pub struct Identity {
+    /// `modelName`.
+    pub model_name: &'static str,
+    /// `modelIdentifier` (= the shared library's name).
+    pub model_identifier: &'static str,
+    /// `description`.
+    pub description: &'static str,
+}
+
+/// A diagnostic output of a controller: name, unit symbol (as in [`ParamSpec::unit`]) and meaning.
+#[derive(Clone, Debug)]
+pub struct DiagnosticSpec {
+    /// Variable name, e.g. `controller.L1_left.r_e`.
+    pub name: String,
+    /// Unit symbol.
+    pub unit: &'static str,
+    /// One line: what it is.
+    pub description: String,
+}
+
+/// What a controller core provides to become an FMU.
+pub trait FmiController: Controller + Clone + Send + Sync + 'static {
+    /// Its parameter set.
+    type Params: ParameterSet
+        + Clone
+        + Default
+        + PartialEq
+        + Serialize
+        + DeserializeOwned
+        + Send
+        + Sync
+        + 'static;
+    /// Its serialisable state.
+    type State: Clone + Serialize + DeserializeOwned;
+    /// Name, identifier, description.
+    fn identity() -> Identity;
+    /// A controller with parameters `params` in its initial state.
+    fn from_params(params: Self::Params) -> Result<Self, ControllerError>;
+    /// Current parameters.
+    fn parameters(&self) -> &Self::Params;
+    /// Replaces the parameters (checked).
+    fn set_parameters(&mut self, params: Self::Params) -> Result<(), ControllerError>;
+    /// A copy of the state.
+    fn state_copy(&self) -> Self::State;
+    /// Restores a state (checked).
+    fn restore_state(&mut self, state: Self::State) -> Result<(), ControllerError>;
+    /// The diagnostic outputs, in order.
+    fn diagnostic_specs() -> Vec<DiagnosticSpec>;
+    /// Values of the diagnostic outputs for measurement `m` (same order and length as the specs).
+    fn diagnostic_values(&self, m: &Measurement) -> Result<Vec<f64>, ControllerError>;
+}
+
+/// One controller FMU instance's model: the controller, its inputs and its current outputs.
+#[derive(Clone, Debug)]
+pub struct ControllerFmu<C> {
+    controller: C,
+    measurement: Measurement,
+    activations: [f64; 10],
+    diagnostics: Vec<f64>,
+}
+
+impl<C: FmiController> ControllerFmu<C> {
+    /// The controller core.
+    pub fn controller(&self) -> &C {
+        &self.controller
+    }
+
+    /// The inputs as last set.
+    pub fn measurement(&self) -> &Measurement {
+        &self.measurement
+    }
+
+    fn refresh_outputs(&mut self) -> Result<(), ControllerError> {
+        self.activations = self.controller.activations(&self.measurement)?;
+        self.diagnostics = self.controller.diagnostic_values(&self.measurement)?;
+        Ok(())
+    }
+
+    fn set_parameter(&mut self, name: &str, value: f64) -> Result<(), String> {
+        let mut params = self.controller.parameters().clone();
+        params.set(name, value).map_err(|e| e.to_string())?;
+        self.controller
+            .set_parameters(params)
+            .map_err(|e| e.to_string())
+    }
+}
+
+/// Units of the mm-N-s system that the controllers use beyond [`fmi_export::units`].
+pub mod extra_units {
+    use fmi_export::units::Unit;
+    /// Per square millimetre (k_e), 1e6 /m².
+    pub const PER_MM2: Unit = Unit::mechanical("1/mm2", 0, -2, 0, 0, 1e6);
+    /// Per millimetre (a proportional gain in activation per mm), 1e3 /m.
+    pub const PER_MM: Unit = Unit::mechanical("1/mm", 0, -1, 0, 0, 1e3);
+    /// Per millimetre-second (an integral gain), 1e3 /(m·s).
+    pub const PER_MM_S: Unit = Unit::mechanical("1/(mm.s)", 0, -1, -1, 0, 1e3);
+    /// Second per millimetre (a derivative gain), 1e3 s/m.
+    pub const S_PER_MM: Unit = Unit::mechanical("s/mm", 0, -1, 1, 0, 1e3);
+    /// Millimetre-second (an error integral), 1e-3 m·s.
+    pub const MM_S: Unit = Unit::mechanical("mm.s", 0, 1, 1, 0, 1e-3);
+}
+
+/// The FMI unit of a spec's unit symbol; `None` for a symbol this table does not define.
+pub fn unit_of(symbol: &str) -> Option<Unit> {
+    Some(match symbol {
+        "1" => units::ONE,
+        "mm" => units::MM,
+        "mm/s" => units::MM_PER_S,
+        "s" => units::S,
+        "1/s" => units::PER_S,
+        "1/mm2" => extra_units::PER_MM2,
+        "1/mm" => extra_units::PER_MM,
+        "1/(mm.s)" => extra_units::PER_MM_S,
+        "s/mm" => extra_units::S_PER_MM,
+        "mm.s" => extra_units::MM_S,
+        _ => return None,
+    })
+}
+
+fn unit_or_one(symbol: &str) -> Unit {
+    // Every symbol of the controllers' tables is defined (unit test `every_unit_symbol_is_defined`).
+    unit_of(symbol).unwrap_or(units::ONE)
+}
+
+fn parameter_variable<C: FmiController>(spec: &'static ParamSpec) -> Variable<ControllerFmu<C>> {
+    let name = spec.name;
+    let description = format!(
+        "{} [{}, {}] {}",
+        spec.description, spec.min, spec.max, spec.unit
+    );
+    // `get` cannot fail for a name from the spec table (unit test `every_parameter_reads_back`).
+    let get = move |m: &ControllerFmu<C>| m.controller.parameters().get(name).unwrap_or(f64::NAN);
+    let variable = match spec.kind {
+        ParamKind::Real => Variable::real_parameter(
+            name,
+            description,
+            unit_or_one(spec.unit),
+            get,
+            move |m, v| m.set_parameter(name, v),
+        )
+        .range(Some(spec.min), Some(spec.max)),
+        ParamKind::Integer => Variable::integer_parameter(
+            name,
+            description,
+            move |m: &ControllerFmu<C>| get(m) as i32,
+            move |m, v| m.set_parameter(name, f64::from(v)),
+        )
+        .int_range(spec.min as i32, spec.max as i32),
+    };
+    if spec.tunable {
+        variable.tunable()
+    } else {
+        variable
+    }
+}
+
+/// The variable table shared by every controller FMU (see the module documentation for the order).
+pub fn controller_variables<C: FmiController>() -> Vec<Variable<ControllerFmu<C>>> {
+    let mut v: Vec<Variable<ControllerFmu<C>>> = C::Params::specs()
+        .iter()
+        .map(parameter_variable::<C>)
+        .collect();
+    for (level, node) in LEVEL_NAMES.iter().enumerate() {
+        v.push(Variable::real_input(
+            format!("node.{node}.z"),
+            format!("lateral coordinate Z of node {node} (+ = right), from the plant"),
+            units::MM,
+            move |m: &ControllerFmu<C>| m.measurement.z_mm[level],
+            move |m, x| {
+                m.measurement.z_mm[level] = x;
+                Ok(())
+            },
+        ));
+    }
+    for (level, node) in LEVEL_NAMES.iter().enumerate() {
+        v.push(Variable::real_input(
+            format!("node.{node}.z_dot"),
+            format!("lateral velocity dZ/dt of node {node}, from the plant"),
+            units::MM_PER_S,
+            move |m: &ControllerFmu<C>| m.measurement.z_dot_mm_per_s[level],
+            move |m, x| {
+                m.measurement.z_dot_mm_per_s[level] = x;
+                Ok(())
+            },
+        ));
+    }
+    for (muscle, name) in MUSCLE_NAMES.iter().enumerate() {
+        v.push(Variable::real_output(
+            format!("muscle.{name}.activation"),
+            format!("activation of muscle {name} in [0, 1], to the plant"),
+            units::ONE,
+            move |m: &ControllerFmu<C>| m.activations[muscle],
+        ));
+    }
+    for (k, spec) in C::diagnostic_specs().into_iter().enumerate() {
+        v.push(Variable::real_output(
+            spec.name,
+            spec.description,
+            unit_or_one(spec.unit),
+            move |m: &ControllerFmu<C>| m.diagnostics.get(k).copied().unwrap_or(f64::NAN),
+        ));
+    }
+    v
+}
+
+/// Version of the serialised model payload.
+const PAYLOAD_VERSION: u32 = 1;
+
+#[derive(Serialize, Deserialize)]
+#[serde(bound = "P: Serialize + DeserializeOwned, S: Serialize + DeserializeOwned")]
+struct Saved<P, S> {
+    version: u32,
+    model: String,
+    params: P,
+    measurement: Measurement,
+    state: S,
+}
+
+fn model_error(e: ControllerError) -> ModelError {
+    ModelError::error(e.to_string())
+}
+
+impl<C: FmiController> Model for ControllerFmu<C> {
+    fn info() -> ModelInfo {
+        let id = C::identity();
+        ModelInfo {
+            model_name: id.model_name,
+            model_identifier: id.model_identifier,
+            description: id.description,
+            author: "spine-cosim",
+            version: env!("CARGO_PKG_VERSION"),
+            license: "MIT OR Apache-2.0",
+            default_experiment: DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 20.0,
+                tolerance: None,
+                step_size: Some(1e-3),
+            },
+            can_handle_variable_communication_step_size: true,
+        }
+    }
+
+    fn variables() -> Vec<Variable<Self>> {
+        controller_variables::<C>()
+    }
+
+    fn new() -> Self {
+        // The default parameters are in range by construction (unit test `defaults_are_valid`), so this
+        // cannot fail; should it ever, `Described` would fail its own check of the start values.
+        let controller = C::from_params(C::Params::default())
+            .unwrap_or_else(|e| panic!("default parameters: {e}"));
+        let mut model = ControllerFmu {
+            controller,
+            measurement: Measurement::at_rest(TABLE2_TARGET_Z_MM),
+            activations: [0.0; 10],
+            diagnostics: vec![0.0; C::diagnostic_specs().len()],
+        };
+        let _ = model.refresh_outputs();
+        model
+    }
+
+    fn prepare_outputs(&mut self, _ctx: &mut Context) -> Result<(), ModelError> {
+        self.refresh_outputs().map_err(model_error)
+    }
+
+    fn exit_initialization(&mut self, _ctx: &mut Context) -> Result<(), ModelError> {
+        // Parameters are applied as they are set; the state is the initial one (zero weights/integrals).
+        self.refresh_outputs().map_err(model_error)
+    }
+
+    fn do_step(
+        &mut self,
+        _current_time: f64,
+        step: f64,
+        _ctx: &mut Context,
+    ) -> Result<(), ModelError> {
+        // The core validates everything before it changes anything, so on error the state is unchanged.
+        self.controller
+            .step(&self.measurement, step)
+            .map_err(model_error)?;
+        self.refresh_outputs().map_err(model_error)
+    }
+
+    fn write_state(&self, out: &mut Vec<u8>) {
+        let saved = Saved {
+            version: PAYLOAD_VERSION,
+            model: C::identity().model_identifier.to_string(),
+            params: self.controller.parameters().clone(),
+            measurement: self.measurement,
+            state: self.controller.state_copy(),
+        };
+        // Plain finite numbers and vectors (setters reject NaN): serialising into a Vec cannot fail; if it
+        // ever did, the bytes would not parse back and `read_state` would say so.
+        if let Err(e) = serde_json::to_writer(&mut *out, &saved) {
+            out.extend_from_slice(format!("unserialisable: {e}").as_bytes());
+        }
+    }
+
+    fn read_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+        let id = C::identity().model_identifier;
+        let saved: Saved<C::Params, C::State> =
+            serde_json::from_slice(bytes).map_err(|e| format!("{id} state payload: {e}"))?;
+        if saved.version != PAYLOAD_VERSION || saved.model != id {
+            return Err(format!(
+                "{id} state payload is version {} of model {:?}; this FMU reads version {PAYLOAD_VERSION} of {id:?}",
+                saved.version, saved.model
+            ));
+        }
+        saved.measurement.validate().map_err(|e| e.to_string())?;
+        let mut controller =
+            C::from_params(saved.params).map_err(|e| format!("saved parameters: {e}"))?;
+        controller
+            .restore_state(saved.state)
+            .map_err(|e| format!("saved state: {e}"))?;
+        let mut model = ControllerFmu {
+            controller,
+            measurement: saved.measurement,
+            activations: [0.0; 10],
+            diagnostics: vec![0.0; C::diagnostic_specs().len()],
+        };
+        model.refresh_outputs().map_err(|e| e.to_string())?;
+        *self = model;
+        Ok(())
+    }
+}

@@ -1,0 +1,26 @@
+//! The export layer's bad-call, thread and state checks on the built PidController cdylib (the same
+//! checks as the NeuroFuzzyController's, from its test support).
+
+#[path = "../../fmu-controller/fmu/tests/support/checks.rs"]
+mod checks;
+#[path = "../../fmu-controller/fmu/tests/support/ffi.rs"]
+mod ffi;
+
+use pid_controller_fmu::PidControllerFmu as Fmu;
+
+const LIB: &str = "pid_controller_fmu";
+
+#[test]
+fn bad_calls_return_errors_and_reset_recovers() {
+    checks::bad_calls(LIB, &checks::Layout::of::<Fmu>());
+}
+
+#[test]
+fn instances_in_threads_do_not_interfere() {
+    checks::threads(LIB, &checks::Layout::of::<Fmu>());
+}
+
+#[test]
+fn saved_states_continue_bit_identically() {
+    checks::states(LIB, &checks::Layout::of::<Fmu>());
+}

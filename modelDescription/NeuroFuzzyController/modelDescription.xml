@@ -1,0 +1,400 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="NeuroFuzzyController" guid="{2655b8d9-2332-535f-a644-4c254981ac45}" description="Ten SISO fuzzy neuro-controllers with emotional-learning critics (Sharifzadeh-Kermani et al. 2020, Eqs. 5-10), one per trunk muscle, driving the lumbar spine&apos;s lateral posture to its targets" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="NeuroFuzzyController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="1/mm2">
+      <BaseUnit m="-2" factor="1000000.0"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="mm">
+      <BaseUnit m="1" factor="0.001"/>
+    </Unit>
+    <Unit name="mm.s">
+      <BaseUnit m="1" s="1" factor="0.001"/>
+    </Unit>
+    <Unit name="mm/s">
+      <BaseUnit m="1" s="-1" factor="0.001"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Lifecycle transitions and step information"/>
+    <Category name="logStatusWarning" description="Messages that accompany fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages that accompany fmi2Discard"/>
+    <Category name="logStatusError" description="Messages that accompany fmi2Error"/>
+    <Category name="logStatusFatal" description="Messages that accompany fmi2Fatal"/>
+    <Category name="logAll" description="All messages"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="20.0" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="target.L1.z" valueReference="0" description="target lateral coordinate Z of the node (decided: Table 2, the paper&apos;s target posture) [-100, 100] mm" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="mm" min="-100.0" max="100.0" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="target.L2.z" valueReference="1" description="target lateral coordinate Z of the node (decided: Table 2, the paper&apos;s target posture) [-100, 100] mm" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="mm" min="-100.0" max="100.0" start="6.2"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="target.L3.z" valueReference="2" description="target lateral coordinate Z of the node (decided: Table 2, the paper&apos;s target posture) [-100, 100] mm" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="mm" min="-100.0" max="100.0" start="3.0"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="target.L4.z" valueReference="3" description="target lateral coordinate Z of the node (decided: Table 2, the paper&apos;s target posture) [-100, 100] mm" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="mm" min="-100.0" max="100.0" start="1.7"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="target.L5.z" valueReference="4" description="target lateral coordinate Z of the node (decided: Table 2, the paper&apos;s target posture) [-100, 100] mm" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="mm" min="-100.0" max="100.0" start="0.4"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="controller.h1" valueReference="5" description="h1, weight of e in the critic r_e = h1 e + h2 de/dt + h3 int(e) (paper: 2) [0, 1000] 1" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0.0" max="1000.0" start="2.0"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="controller.h2" valueReference="6" description="h2, weight of de/dt in the critic r_e (paper: 2) [0, 1000] s" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" min="0.0" max="1000.0" start="2.0"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="controller.h3" valueReference="7" description="h3, weight of int(e) in the critic r_e (paper: 2) [0, 1000] 1/s" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" min="0.0" max="1000.0" start="2.0"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="controller.k_e.L1" valueReference="8" description="k_e, weight of the kinematic cost E_e = k_e r_e^2 / 2 of Eq. 5 (paper: 15, 7, 2.5, 1, 0.1 for L1..L5) [0, 10000] 1/mm2" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/mm2" min="0.0" max="10000.0" start="15.0"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="controller.k_e.L2" valueReference="9" description="k_e, weight of the kinematic cost E_e = k_e r_e^2 / 2 of Eq. 5 (paper: 15, 7, 2.5, 1, 0.1 for L1..L5) [0, 10000] 1/mm2" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/mm2" min="0.0" max="10000.0" start="7.0"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="controller.k_e.L3" valueReference="10" description="k_e, weight of the kinematic cost E_e = k_e r_e^2 / 2 of Eq. 5 (paper: 15, 7, 2.5, 1, 0.1 for L1..L5) [0, 10000] 1/mm2" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/mm2" min="0.0" max="10000.0" start="2.5"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="controller.k_e.L4" valueReference="11" description="k_e, weight of the kinematic cost E_e = k_e r_e^2 / 2 of Eq. 5 (paper: 15, 7, 2.5, 1, 0.1 for L1..L5) [0, 10000] 1/mm2" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/mm2" min="0.0" max="10000.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="controller.k_e.L5" valueReference="12" description="k_e, weight of the kinematic cost E_e = k_e r_e^2 / 2 of Eq. 5 (paper: 15, 7, 2.5, 1, 0.1 for L1..L5) [0, 10000] 1/mm2" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/mm2" min="0.0" max="10000.0" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="controller.k_alpha" valueReference="13" description="k_alpha, weight of the activation cost E_alpha = k_alpha alpha^2 / 2 of Eq. 5 (paper: 0.2) [0, 1000] 1" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0.0" max="1000.0" start="0.2"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="controller.eta" valueReference="14" description="eta, learning rate of the weight rule dw/dt = -eta dE/dw, Eq. 7/10 in continuous time (decided) [0, 1000000] 1/s" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" min="0.0" max="1000000.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="controller.error_scale" valueReference="15" description="e_s, the error e maps to the network input clip(e / e_s, -1, 1) (decided) [0.000001, 1000] mm" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="mm" min="1e-6" max="1000.0" start="2.0"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="controller.error_rate_scale" valueReference="16" description="de/dt scale: the error rate maps to the network input clip(de/dt / scale, -1, 1) (decided) [0.000001, 1000000] mm/s" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="mm/s" min="1e-6" max="1000000.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="controller.membership_count" valueReference="17" description="n, Gaussian membership functions per network input, centres evenly on [-1, 1]; n x n rules (decided) [2, 15] 1" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="2" max="15" start="5"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="controller.membership_width" valueReference="18" description="sigma, standard deviation of the Gaussian membership functions on the normalised inputs (decided) [0.01, 10] 1" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0.01" max="10.0" start="0.3"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="node.L1.z" valueReference="19" description="lateral coordinate Z of node L1 (+ = right), from the plant" causality="input" variability="continuous">
+      <Real unit="mm" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="node.L2.z" valueReference="20" description="lateral coordinate Z of node L2 (+ = right), from the plant" causality="input" variability="continuous">
+      <Real unit="mm" start="6.2"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="node.L3.z" valueReference="21" description="lateral coordinate Z of node L3 (+ = right), from the plant" causality="input" variability="continuous">
+      <Real unit="mm" start="3.0"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="node.L4.z" valueReference="22" description="lateral coordinate Z of node L4 (+ = right), from the plant" causality="input" variability="continuous">
+      <Real unit="mm" start="1.7"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="node.L5.z" valueReference="23" description="lateral coordinate Z of node L5 (+ = right), from the plant" causality="input" variability="continuous">
+      <Real unit="mm" start="0.4"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="node.L1.z_dot" valueReference="24" description="lateral velocity dZ/dt of node L1, from the plant" causality="input" variability="continuous">
+      <Real unit="mm/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="node.L2.z_dot" valueReference="25" description="lateral velocity dZ/dt of node L2, from the plant" causality="input" variability="continuous">
+      <Real unit="mm/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="node.L3.z_dot" valueReference="26" description="lateral velocity dZ/dt of node L3, from the plant" causality="input" variability="continuous">
+      <Real unit="mm/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="node.L4.z_dot" valueReference="27" description="lateral velocity dZ/dt of node L4, from the plant" causality="input" variability="continuous">
+      <Real unit="mm/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="node.L5.z_dot" valueReference="28" description="lateral velocity dZ/dt of node L5, from the plant" causality="input" variability="continuous">
+      <Real unit="mm/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="muscle.L1_left.activation" valueReference="29" description="activation of muscle L1_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="muscle.L1_right.activation" valueReference="30" description="activation of muscle L1_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="muscle.L2_left.activation" valueReference="31" description="activation of muscle L2_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="muscle.L2_right.activation" valueReference="32" description="activation of muscle L2_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="muscle.L3_left.activation" valueReference="33" description="activation of muscle L3_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="muscle.L3_right.activation" valueReference="34" description="activation of muscle L3_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="muscle.L4_left.activation" valueReference="35" description="activation of muscle L4_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="muscle.L4_right.activation" valueReference="36" description="activation of muscle L4_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="muscle.L5_left.activation" valueReference="37" description="activation of muscle L5_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="muscle.L5_right.activation" valueReference="38" description="activation of muscle L5_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="controller.L1_left.r_e" valueReference="39" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L1_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="controller.L1_left.error_integral" valueReference="40" description="error integral int(e) dt of muscle L1_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="controller.L1_left.cost" valueReference="41" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L1_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="controller.L1_right.r_e" valueReference="42" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L1_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="controller.L1_right.error_integral" valueReference="43" description="error integral int(e) dt of muscle L1_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="controller.L1_right.cost" valueReference="44" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L1_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="controller.L2_left.r_e" valueReference="45" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L2_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="controller.L2_left.error_integral" valueReference="46" description="error integral int(e) dt of muscle L2_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="controller.L2_left.cost" valueReference="47" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L2_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="controller.L2_right.r_e" valueReference="48" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L2_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="controller.L2_right.error_integral" valueReference="49" description="error integral int(e) dt of muscle L2_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="controller.L2_right.cost" valueReference="50" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L2_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="controller.L3_left.r_e" valueReference="51" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L3_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="controller.L3_left.error_integral" valueReference="52" description="error integral int(e) dt of muscle L3_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="controller.L3_left.cost" valueReference="53" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L3_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="controller.L3_right.r_e" valueReference="54" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L3_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="controller.L3_right.error_integral" valueReference="55" description="error integral int(e) dt of muscle L3_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="controller.L3_right.cost" valueReference="56" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L3_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="controller.L4_left.r_e" valueReference="57" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L4_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="controller.L4_left.error_integral" valueReference="58" description="error integral int(e) dt of muscle L4_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="controller.L4_left.cost" valueReference="59" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L4_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="controller.L4_right.r_e" valueReference="60" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L4_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="controller.L4_right.error_integral" valueReference="61" description="error integral int(e) dt of muscle L4_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="controller.L4_right.cost" valueReference="62" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L4_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="controller.L5_left.r_e" valueReference="63" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L5_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="controller.L5_left.error_integral" valueReference="64" description="error integral int(e) dt of muscle L5_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="controller.L5_left.cost" valueReference="65" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L5_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="controller.L5_right.r_e" valueReference="66" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L5_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="controller.L5_right.error_integral" valueReference="67" description="error integral int(e) dt of muscle L5_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="controller.L5_right.cost" valueReference="68" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L5_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
