@@ -25,6 +25,7 @@ pub(crate) mod xml;
 
 pub use error::{FmiError, InvalidAttribute};
 pub(crate) use fmu::FmuInner;
+pub use binary::preload_global;
 pub use fmu::{Fmu, PLATFORM, file_uri};
 pub use instance::{FmuState, Instance};
 pub use logger::{CollectingSink, LogMessage, LogSink, NullSink, StderrSink};

@@ -32,6 +32,18 @@ pub trait ResultSink {
     fn row(&mut self, time: f64, values: &[f64]) -> std::io::Result<()>;
 }
 
+/// Sends every row to several sinks (e.g. a CSV file and an in-memory table).
+pub struct Tee<'a>(pub Vec<&'a mut dyn ResultSink>);
+
+impl ResultSink for Tee<'_> {
+    fn begin(&mut self, columns: &[Column]) -> std::io::Result<()> {
+        self.0.iter_mut().try_for_each(|s| s.begin(columns))
+    }
+    fn row(&mut self, time: f64, values: &[f64]) -> std::io::Result<()> {
+        self.0.iter_mut().try_for_each(|s| s.row(time, values))
+    }
+}
+
 /// Discards rows (for benchmarks of the master itself).
 #[derive(Debug, Default, Clone, Copy)]
 pub struct NoResults;

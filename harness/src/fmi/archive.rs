@@ -45,7 +45,7 @@ pub fn safe_relative_path(entry: &str) -> Option<PathBuf> {
 pub fn extract(archive: &Path) -> Result<tempfile::TempDir, FmiError> {
     let file = fs::File::open(archive).map_err(|source| FmiError::Io {
         path: archive.to_path_buf(),
-        source,
+        error: source,
     })?;
     let not_a_zip = |e: zip::result::ZipError| FmiError::NotAZip {
         path: archive.to_path_buf(),
@@ -75,13 +75,13 @@ pub fn extract(archive: &Path) -> Result<tempfile::TempDir, FmiError> {
         .tempdir()
         .map_err(|source| FmiError::Io {
             path: std::env::temp_dir(),
-            source,
+            error: source,
         })?;
     for (index, relative, is_dir) in plan {
         let target = folder.path().join(&relative);
         let io_error = |source| FmiError::Io {
             path: target.clone(),
-            source,
+            error: source,
         };
         if is_dir {
             fs::create_dir_all(&target).map_err(io_error)?;

@@ -145,3 +145,25 @@ impl std::fmt::Debug for Library {
         f.debug_struct("Library").field("path", &self.path).finish()
     }
 }
+
+/// Loads the shared library at `path` into the process with global symbol visibility and keeps
+/// it loaded for the rest of the process.
+///
+/// Needed for FMUs that expect symbols of their host to be already present: pythonfmu's binaries
+/// call the Python C API without linking libpython (they are made for Python hosts such as
+/// fmpy), so a Rust master must preload `libpython3.X.so` first (or run under
+/// `LD_PRELOAD=.../libpython3.X.so`).
+pub fn preload_global(path: &Path) -> Result<(), FmiError> {
+    use libloading::os::unix::{Library as UnixLibrary, RTLD_GLOBAL, RTLD_NOW};
+    // SAFETY: as for `Library::load`: the user asked for this library to be run.
+    let library =
+        unsafe { UnixLibrary::open(Some(path), RTLD_NOW | RTLD_GLOBAL) }.map_err(|e| {
+            FmiError::Library {
+                path: path.to_path_buf(),
+                reason: e.to_string(),
+            }
+        })?;
+    // Deliberately never unloaded: FMUs loaded later may hold pointers into it.
+    std::mem::forget(library);
+    Ok(())
+}

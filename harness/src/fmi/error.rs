@@ -8,12 +8,12 @@ use super::Status;
 #[derive(Debug, thiserror::Error)]
 pub enum FmiError {
     /// A file could not be read or written.
-    #[error("{path}: {source}")]
+    #[error("{path}: {error}")]
     Io {
         /// The file or folder concerned.
         path: PathBuf,
-        /// The operating system's reason.
-        source: std::io::Error,
+        /// The operating system's reason (shown in the message, not chained).
+        error: std::io::Error,
     },
     /// The file is not a readable zip archive.
     #[error("{path}: not an FMU (not a zip archive: {reason})")]

@@ -61,7 +61,7 @@ fn read_description(root: &Path, origin: &Path) -> Result<ModelDescription, FmiE
         } else {
             FmiError::Io {
                 path: file.clone(),
-                source,
+                error: source,
             }
         }
     })?;
@@ -79,7 +79,7 @@ impl Fmu {
     pub fn load(path: &Path) -> Result<Fmu, FmiError> {
         let metadata = std::fs::metadata(path).map_err(|source| FmiError::Io {
             path: path.to_path_buf(),
-            source,
+            error: source,
         })?;
         let (folder, root) = if metadata.is_dir() {
             (None, path.to_path_buf())

@@ -40,8 +40,9 @@ pub trait LogSink: Send + Sync {
     fn log(&self, message: &LogMessage);
 }
 
-/// Prints messages to standard error: all of them when `verbose`, else those with a status of
-/// Warning or worse.
+/// Prints messages to standard error: all of them when `verbose`, else only warnings (a
+/// message with status Discard, Error or Fatal is quoted by the error that stops the run, so it
+/// is not printed twice).
 #[derive(Debug, Clone, Copy, Default)]
 pub struct StderrSink {
     /// Print fmi2OK messages too.
@@ -50,7 +51,7 @@ pub struct StderrSink {
 
 impl LogSink for StderrSink {
     fn log(&self, message: &LogMessage) {
-        if self.verbose || message.status != Status::Ok {
+        if self.verbose || message.status == Status::Warning {
             eprintln!("{message}");
         }
     }

@@ -16,12 +16,12 @@ pub enum MasterError {
     #[error("invalid experiment: {0}")]
     Experiment(String),
     /// Writing results failed.
-    #[error("{path}: cannot write results: {source}")]
+    #[error("{path}: cannot write results: {error}")]
     Results {
         /// The results file.
         path: String,
-        /// The reason.
-        source: std::io::Error,
+        /// The reason (shown in the message, not chained).
+        error: std::io::Error,
     },
 }
 

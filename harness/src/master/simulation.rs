@@ -238,7 +238,7 @@ impl Simulation {
         sink.row(time, &self.recording.row)
             .map_err(|source| MasterError::Results {
                 path: "results".into(),
-                source,
+                error: source,
             })?;
         Ok(None)
     }
@@ -300,7 +300,7 @@ impl Simulation {
     ) -> Result<RunOutcome, MasterError> {
         let results_error = |source| MasterError::Results {
             path: "results".into(),
-            source,
+            error: source,
         };
         sink.begin(&self.recording.columns).map_err(results_error)?;
         let start = self.experiment.start;

@@ -77,7 +77,7 @@ pub fn read_ssv(path: &Path) -> Result<Vec<(String, String)>, SystemError> {
     let file = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|source| crate::fmi::FmiError::Io {
         path: path.to_path_buf(),
-        source,
+        error: source,
     })?;
     let root = parse_xml(&text, &file)?;
     if root.name != "ParameterSet" {
@@ -268,7 +268,7 @@ impl SystemFile {
             } else {
                 SystemError::Fmi(crate::fmi::FmiError::Io {
                     path: ssd.clone(),
-                    source,
+                    error: source,
                 })
             }
         })?;

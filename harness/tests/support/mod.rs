@@ -2,6 +2,8 @@
 //! compiler `cc`) and zip archives with chosen entries.
 #![allow(dead_code)]
 
+pub mod python;
+
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
