@@ -1,3 +1,4 @@
+#![allow(clippy::needless_range_loop)]
 //! Analytic tangents against central finite differences (beam element, assembled beam, muscle
 //! stiffness and damping, full static Jacobian).
 

@@ -1,0 +1,163 @@
+//! Benchmark of `Plant::advance` (issue 2), a plain bench binary (`cargo bench -p fmu-plant`):
+//! (a) 20 s at 1 ms steps, case 1, activations held at static-inverse values (computed here by a
+//!     small Newton on the plant's public static residual) scaled with the load ramp, plus a
+//!     proportional-derivative feedback on each level's Z that keeps the posture;
+//! (b) cost per step of the same controlled run (first 2 s) for 1, 4, 16 and 64 elements per
+//!     segment.
+//! Prints medians over a few repetitions. Options: `--quick` (fewer repetitions).
+
+use std::time::Instant;
+
+use fmu_plant::{Plant, PlantInputs, PlantParams};
+use nalgebra::{DMatrix, DVector};
+
+/// Signed holding activation per level: > 0 = right muscle, < 0 = left muscle.
+fn activations_from_signed(s: &[f64; 5]) -> [f64; 10] {
+    let mut a = [0.0; 10];
+    for k in 0..5 {
+        if s[k] >= 0.0 {
+            a[2 * k + 1] = s[k];
+        } else {
+            a[2 * k] = -s[k];
+        }
+    }
+    a
+}
+
+/// Static inverse by Newton on (u, s): r(u, α(s)) = 0 and u_z(L1..L5) = 0.
+fn holding_activations(plant: &Plant) -> [f64; 5] {
+    let n = plant.n_dofs();
+    let t = plant.params().ramp_time_s + 1.0;
+    let mut u = vec![0.0; n];
+    let mut s = [0.0; 5];
+    for _ in 0..60 {
+        let act = activations_from_signed(&s);
+        let (r, j) = plant.static_residual_and_tangent(&u, &act, t);
+        let mut big = DMatrix::zeros(n + 5, n + 5);
+        let mut rhs = DVector::zeros(n + 5);
+        big.view_mut((0, 0), (n, n)).copy_from(&j);
+        for i in 0..n {
+            rhs[i] = -r[i];
+        }
+        for k in 0..5 {
+            // ∂r/∂s_k by central differences (r is affine in each activation at v = 0).
+            let h = 1e-6;
+            let mut sp = s;
+            let mut sm = s;
+            sp[k] += h;
+            sm[k] -= h;
+            let rp = plant.static_residual(&u, &activations_from_signed(&sp), t, &[0.0; 5]);
+            let rm = plant.static_residual(&u, &activations_from_signed(&sm), t, &[0.0; 5]);
+            for i in 0..n {
+                big[(i, n + k)] = (rp[i] - rm[i]) / (2.0 * h);
+            }
+            let z = plant.vertebra_dofs(k)[1];
+            big[(n + k, z)] = 1.0;
+            rhs[n + k] = -u[z];
+        }
+        let res = rhs.amax();
+        if res < 1e-9 {
+            break;
+        }
+        let d = big
+            .lu()
+            .solve(&rhs)
+            .expect("nonsingular static-inverse Jacobian");
+        for i in 0..n {
+            u[i] += d[i];
+        }
+        for k in 0..5 {
+            s[k] += d[n + k];
+        }
+    }
+    s
+}
+
+/// Feedback gains: activation per mm of Z error, and per mm/s.
+const KP_PER_MM: f64 = 0.05;
+const KD_S_PER_MM: f64 = 0.002;
+
+/// Runs the controlled case for `steps` steps of `h`; returns (wall seconds, max |e| at the end
+/// in mm, Newton iterations).
+fn run(plant: &Plant, hold: &[f64; 5], steps: usize, h: f64) -> (f64, f64, usize) {
+    let mut state = plant.initial_state();
+    let mut inputs = PlantInputs::default();
+    let z_ref: [f64; 5] = std::array::from_fn(|k| plant.reference_position_mm(k)[1]);
+    let dofs: [[usize; 3]; 5] = std::array::from_fn(|k| plant.vertebra_dofs(k));
+    let mut iterations = 0;
+    let start = Instant::now();
+    for _ in 0..steps {
+        let lf = plant.load_factor(state.time_s);
+        let mut s = [0.0; 5];
+        for k in 0..5 {
+            let e = -state.displacement[dofs[k][1]];
+            let edot = -state.velocity[dofs[k][1]];
+            s[k] = hold[k] * lf + KP_PER_MM * e + KD_S_PER_MM * edot;
+        }
+        inputs.activation = activations_from_signed(&s);
+        match plant.advance(&mut state, &inputs, h) {
+            Ok(r) => iterations += r.newton_iterations,
+            Err(e) => panic!("controlled run failed: {e}"),
+        }
+    }
+    let wall = start.elapsed().as_secs_f64();
+    let err = (0..5)
+        .map(|k| (state.displacement[dofs[k][1]] + z_ref[k] - z_ref[k]).abs())
+        .fold(0.0, f64::max);
+    (wall, err, iterations)
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(|a, b| a.total_cmp(b));
+    v[v.len() / 2]
+}
+
+fn main() {
+    let quick = std::env::args().any(|a| a == "--quick");
+    let reps = if quick { 3 } else { 7 };
+    let h = 1e-3;
+
+    let plant = Plant::new(PlantParams::case(1).unwrap()).unwrap();
+    let hold = holding_activations(&plant);
+    println!("case 1 holding signed activations (+ right, - left): {hold:?}");
+    let mut walls = Vec::new();
+    let mut last = (0.0, 0.0, 0);
+    for _ in 0..reps {
+        last = run(&plant, &hold, 20_000, h);
+        walls.push(last.0);
+    }
+    let med = median(walls);
+    println!(
+        "(a) case 1, 20 s at 1 ms, 1 element/segment: median {:.2} ms ({:.3} us/step), \
+         {:.2} Newton iterations/step, final max |e| = {:.2e} mm",
+        med * 1e3,
+        med / 20_000.0 * 1e6,
+        last.2 as f64 / 20_000.0,
+        last.1
+    );
+
+    for k in [1usize, 4, 16, 64] {
+        let plant = Plant::new(PlantParams {
+            elements_per_segment: k,
+            ..PlantParams::case(1).unwrap()
+        })
+        .unwrap();
+        let hold = holding_activations(&plant);
+        let steps = 2000;
+        let mut walls = Vec::new();
+        let mut last = (0.0, 0.0, 0);
+        for _ in 0..reps.min(5) {
+            last = run(&plant, &hold, steps, h);
+            walls.push(last.0);
+        }
+        let med = median(walls);
+        println!(
+            "(b) {k:>2} elements/segment ({:>3} dofs): median {:.3} us/step, \
+             {:.2} Newton iterations/step, max |e| at 2 s = {:.2e} mm",
+            plant.n_dofs(),
+            med / steps as f64 * 1e6,
+            last.2 as f64 / steps as f64,
+            last.1
+        );
+    }
+}

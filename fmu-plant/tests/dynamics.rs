@@ -1,0 +1,339 @@
+#![allow(clippy::needless_range_loop)]
+//! Dynamic verification: natural frequency, energy conservation of the non-dissipative
+//! integrator, uncontrolled instability of all five cases, settling under a small load,
+//! sub-stepping, inputs checking and state save/restore.
+
+use fmu_plant::banded::BandMatrix;
+use fmu_plant::names::NODE_NAMES;
+use fmu_plant::{BeamTheory, Plant, PlantError, PlantInputs, PlantParams};
+use nalgebra::DVector;
+
+fn straight_column(l: f64, k: usize) -> PlantParams {
+    PlantParams {
+        loads_n: [0.0; 5],
+        node_x_mm: [l, 0.8 * l, 0.6 * l, 0.4 * l, 0.2 * l],
+        node_z_mm: [0.0; 5],
+        theory: BeamTheory::EulerBernoulli,
+        elements_per_segment: k,
+        ..PlantParams::default()
+    }
+}
+
+/// Lowest ω² of K0 φ = ω² M φ (lumped M) by inverse iteration with the banded LU.
+fn lowest_omega_squared(plant: &Plant) -> f64 {
+    let n = plant.n_dofs();
+    let k = plant.reference_stiffness();
+    let mut band = BandMatrix::new(n, 5, 5);
+    for i in 0..n {
+        for j in i.saturating_sub(5)..(i + 6).min(n) {
+            band.add(i, j, k[(i, j)]);
+        }
+    }
+    assert!(band.factor());
+    let m = plant.lumped_mass();
+    let mut x = vec![1.0; n];
+    let mut lambda = 0.0;
+    for _ in 0..200 {
+        let mut y: Vec<f64> = x.iter().zip(m).map(|(x, m)| x * m).collect();
+        band.solve(&mut y);
+        let kyy: f64 = {
+            let yv = DVector::from_vec(y.clone());
+            (yv.transpose() * &k * &yv)[(0, 0)]
+        };
+        let myy: f64 = y.iter().zip(m).map(|(y, m)| m * y * y).sum();
+        let new = kyy / myy;
+        let norm = myy.sqrt();
+        x = y.iter().map(|v| v / norm).collect();
+        if (new - lambda).abs() < 1e-14 * new {
+            lambda = new;
+            break;
+        }
+        lambda = new;
+    }
+    lambda
+}
+
+#[test]
+fn first_natural_frequency_of_a_cantilever() {
+    // A slender (L/r = 99) Euler-Bernoulli cantilever with distributed (lumped) mass only: the
+    // analytic ω1 = (1.8751)² √(EI/(ρA L⁴)) ignores rotary inertia, whose effect here is ~1e-4.
+    let l = 1000.0;
+    let params = PlantParams {
+        vertebra_mass_t: 0.0,
+        ..straight_column(l, 8)
+    };
+    let plant = Plant::new(params.clone()).unwrap();
+    let omega = lowest_omega_squared(&plant).sqrt();
+    let beta_l: f64 = 1.875_104_068_711_96;
+    let rho_a = params.density_t_per_mm3 * params.area_mm2;
+    let expected = beta_l.powi(2) * (params.ei_nmm2 / (rho_a * l.powi(4))).sqrt();
+    let rel = (omega - expected).abs() / expected;
+    eprintln!("ω1 = {omega} rad/s, analytic {expected} rad/s, rel {rel:e}");
+    // Issue 2: within 1 %.
+    assert!(rel < 0.01, "ω1 {omega} vs {expected} ({rel:e})");
+}
+
+#[test]
+fn undamped_small_vibration_keeps_its_energy_over_1000_periods() {
+    let params = PlantParams {
+        loads_n: [0.0; 5],
+        rayleigh_alpha_per_s: 0.0,
+        rayleigh_beta_s: 0.0,
+        rho_infinity: 1.0,
+        newton_tolerance_n: 1e-12,
+        ..PlantParams::default()
+    };
+    let plant = Plant::new(params).unwrap();
+    let n = plant.n_dofs();
+    let period = 2.0 * std::f64::consts::PI / lowest_omega_squared(&plant).sqrt();
+    // Initial shape: the static deflection under a lateral tip force, scaled to 0.05 mm at L1
+    // (geometric non-linearity ~ 3e-4 of the amplitude).
+    let k0 = plant.reference_stiffness();
+    let mut f = DVector::zeros(n);
+    f[plant.vertebra_dofs(0)[1]] = 1.0;
+    let u0 = k0.lu().solve(&f).unwrap();
+    let scale = 0.05 / u0[plant.vertebra_dofs(0)[1]];
+    let mut state = plant.initial_state();
+    state.displacement = u0.iter().map(|x| x * scale).collect();
+    // Consistent initial acceleration a0 = -M⁻¹ f_int(u0).
+    let (fint, _) = plant.beam_internal_force_and_tangent(&state.displacement);
+    state.acceleration = fint
+        .iter()
+        .zip(plant.lumped_mass())
+        .map(|(f, m)| -f / m)
+        .collect();
+    let energy = |s: &fmu_plant::PlantState| {
+        plant.strain_energy_nmm(&s.displacement) + plant.kinetic_energy_nmm(&s.velocity)
+    };
+    let e0 = energy(&state);
+    let inputs = PlantInputs::default();
+    let h = period / 40.0;
+    let mut worst = 0.0f64;
+    for _ in 0..1000 {
+        plant.advance(&mut state, &inputs, 40.0 * h).unwrap();
+        worst = worst.max((energy(&state) - e0).abs() / e0);
+    }
+    eprintln!("period {period} s, worst relative energy error over 1000 periods {worst:e}");
+    // Issue 2: 1e-4 relative over 1000 periods with ρ∞ = 1.
+    assert!(worst < 1e-4, "energy drift {worst:e}");
+}
+
+#[test]
+fn uncontrolled_cases_fail_with_the_typed_instability_error_within_2_s() {
+    for case in 1..=5u8 {
+        let plant = Plant::new(PlantParams::case(case).unwrap()).unwrap();
+        let mut state = plant.initial_state();
+        let inputs = PlantInputs::default();
+        let mut outcome = None;
+        for _ in 0..2000 {
+            match plant.advance(&mut state, &inputs, 1e-3) {
+                Ok(_) => {
+                    assert!(
+                        state.displacement.iter().all(|x| x.is_finite()),
+                        "NaN in case {case}"
+                    );
+                }
+                Err(e) => {
+                    outcome = Some(e);
+                    break;
+                }
+            }
+        }
+        match outcome {
+            Some(PlantError::Unstable {
+                time_s,
+                node,
+                deflection_mm,
+            }) => {
+                eprintln!("case {case}: unstable at {time_s} s, node {node}, {deflection_mm} mm");
+                assert!(time_s > 0.0 && time_s <= 2.0, "case {case}: time {time_s}");
+                assert!(
+                    NODE_NAMES.contains(&node.as_str()),
+                    "case {case}: node {node}"
+                );
+                assert!(deflection_mm.abs() > plant.params().lateral_deflection_bound_mm);
+                assert!(deflection_mm.is_finite());
+            }
+            other => panic!("case {case}: expected Unstable within 2 s, got {other:?}"),
+        }
+    }
+}
+
+#[test]
+fn a_small_load_settles_at_the_static_equilibrium() {
+    // 20 N at L1 (below the ~130 N buckling load): the column must come to rest at the static
+    // solution. 10 ms calls exercise the sub-stepping (10 sub-steps of 1 ms each).
+    let params = PlantParams {
+        loads_n: [20.0, 0.0, 0.0, 0.0, 0.0],
+        ..PlantParams::default()
+    };
+    let plant = Plant::new(params).unwrap();
+    let mut state = plant.initial_state();
+    let inputs = PlantInputs::default();
+    for _ in 0..800 {
+        let r = plant.advance(&mut state, &inputs, 1e-2).unwrap();
+        assert_eq!(r.substeps, 10);
+    }
+    let n = plant.n_dofs();
+    let act = [0.0; 10];
+    let mut u = vec![0.0; n];
+    for _ in 0..30 {
+        let (r, j) = plant.static_residual_and_tangent(&u, &act, 10.0);
+        let du = j.lu().solve(&(-DVector::from_vec(r))).unwrap();
+        for i in 0..n {
+            u[i] += du[i];
+        }
+    }
+    let diff = u
+        .iter()
+        .zip(&state.displacement)
+        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    let vmax = state.velocity.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    eprintln!("after 8 s: |u - u_static| = {diff:e} mm, max |v| = {vmax:e}");
+    // Overdamped decay of the slowest mode, time constant ≈ 0.65 s (measured: ~2 mm of
+    // deflection down to ~5e-7 mm after 8 s). 1e-5 mm and 1e-4 mm/s are an order of magnitude
+    // above what remains of the transient, and far below any dynamic or solver error.
+    assert!(diff < 1e-5, "not at the static solution: {diff}");
+    assert!(vmax < 1e-4, "not at rest: {vmax}");
+}
+
+#[test]
+fn one_long_call_equals_many_short_calls() {
+    let plant = Plant::new(PlantParams::case(3).unwrap()).unwrap();
+    let inputs = PlantInputs {
+        activation: [0.02, 0.0, 0.0, 0.01, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        extra_load_n: [0.0; 5],
+    };
+    let mut a = plant.initial_state();
+    let mut b = plant.initial_state();
+    let r = plant.advance(&mut a, &inputs, 0.05).unwrap();
+    assert_eq!(r.substeps, 50);
+    for _ in 0..50 {
+        plant.advance(&mut b, &inputs, 1e-3).unwrap();
+    }
+    let diff = a
+        .displacement
+        .iter()
+        .zip(&b.displacement)
+        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+    // Same sub-steps; only the Newton iterates can differ, within the residual tolerance.
+    assert!(diff < 1e-8, "difference {diff}");
+    assert!((a.time_s - 0.05).abs() < 1e-15 && (b.time_s - 0.05).abs() < 1e-12);
+}
+
+#[test]
+fn nan_activation_is_rejected_and_the_state_is_unchanged() {
+    let plant = Plant::new(PlantParams::case(1).unwrap()).unwrap();
+    let mut state = plant.initial_state();
+    plant
+        .advance(&mut state, &PlantInputs::default(), 0.01)
+        .unwrap();
+    let before = state.clone();
+    let mut inputs = PlantInputs::default();
+    inputs.activation[3] = f64::NAN;
+    match plant.advance(&mut state, &inputs, 1e-3) {
+        Err(PlantError::InvalidInput { name, .. }) => {
+            assert!(
+                name.contains("activation[3]") && name.contains("L2_right"),
+                "{name}"
+            )
+        }
+        other => panic!("expected InvalidInput, got {other:?}"),
+    }
+    assert_eq!(state, before);
+}
+
+#[test]
+fn out_of_range_activations_are_clamped_and_reported_once() {
+    let plant = Plant::new(PlantParams::case(1).unwrap()).unwrap();
+    let mut state = plant.initial_state();
+    let mut inputs = PlantInputs::default();
+    inputs.activation[0] = 1.5;
+    inputs.activation[9] = -0.2;
+    let r1 = plant.advance(&mut state, &inputs, 1e-3).unwrap();
+    assert_eq!(r1.warnings.len(), 2, "{:?}", r1.warnings);
+    assert!(r1.warnings[0].contains("L1_left") && r1.warnings[1].contains("L5_right"));
+    let r2 = plant.advance(&mut state, &inputs, 1e-3).unwrap();
+    assert!(r2.warnings.is_empty(), "{:?}", r2.warnings);
+    let out = plant.outputs(&state, &inputs);
+    assert_eq!(out.muscles[0].activation, 1.0);
+    assert_eq!(out.muscles[9].activation, 0.0);
+    // Clamped input gives exactly the same step as the in-range value.
+    let mut s1 = plant.initial_state();
+    let mut s2 = plant.initial_state();
+    let mut clamped = inputs;
+    clamped.activation[0] = 1.0;
+    clamped.activation[9] = 0.0;
+    plant.advance(&mut s1, &inputs, 1e-3).unwrap();
+    plant.advance(&mut s2, &clamped, 1e-3).unwrap();
+    let d = s1
+        .displacement
+        .iter()
+        .zip(&s2.displacement)
+        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    assert!(d < 1e-9, "{d}");
+}
+
+#[test]
+fn bad_step_sizes_loads_and_states_are_rejected_without_panic() {
+    let plant = Plant::new(PlantParams::case(2).unwrap()).unwrap();
+    let inputs = PlantInputs::default();
+    let mut state = plant.initial_state();
+    for h in [-1e-3, f64::NAN, f64::INFINITY] {
+        assert!(matches!(
+            plant.advance(&mut state, &inputs, h),
+            Err(PlantError::InvalidInput { .. })
+        ));
+    }
+    let mut bad = inputs;
+    bad.extra_load_n[2] = f64::NAN;
+    assert!(matches!(
+        plant.advance(&mut state, &bad, 1e-3),
+        Err(PlantError::InvalidInput { name, .. }) if name.contains("L3")
+    ));
+    let mut short = plant.initial_state();
+    short.velocity.pop();
+    assert!(matches!(
+        plant.advance(&mut short, &inputs, 1e-3),
+        Err(PlantError::InvalidInput { .. })
+    ));
+    let mut nan_state = plant.initial_state();
+    nan_state.displacement[4] = f64::NAN;
+    assert!(matches!(
+        plant.advance(&mut nan_state, &inputs, 1e-3),
+        Err(PlantError::InvalidInput { .. })
+    ));
+    // h = 0 is a no-op.
+    let before = state.clone();
+    plant.advance(&mut state, &inputs, 0.0).unwrap();
+    assert_eq!(state, before);
+    // Outputs of a malformed state do not panic.
+    let _ = plant.outputs(&short, &inputs);
+}
+
+#[test]
+fn state_round_trips_through_json_and_resumes() {
+    let plant = Plant::new(PlantParams::case(2).unwrap()).unwrap();
+    let inputs = PlantInputs {
+        activation: [0.05, 0.0, 0.0, 0.02, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        extra_load_n: [0.0; 5],
+    };
+    let mut state = plant.initial_state();
+    for _ in 0..100 {
+        plant.advance(&mut state, &inputs, 1e-3).unwrap();
+    }
+    let text = serde_json::to_string(&state).unwrap();
+    let mut restored: fmu_plant::PlantState = serde_json::from_str(&text).unwrap();
+    assert_eq!(restored, state);
+    let mut a = state.clone();
+    for _ in 0..50 {
+        plant.advance(&mut a, &inputs, 1e-3).unwrap();
+        plant.advance(&mut restored, &inputs, 1e-3).unwrap();
+    }
+    let d = a
+        .displacement
+        .iter()
+        .zip(&restored.displacement)
+        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+    assert!(d < 1e-8, "{d}");
+}
