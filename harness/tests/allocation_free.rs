@@ -1,0 +1,106 @@
+//! The master's per-step path does not allocate: a run of 2000 steps makes exactly as many heap
+//! allocations as a run of 20 (counted by a global allocator wrapper), with both algorithms.
+
+mod support;
+
+use std::alloc::{GlobalAlloc, Layout, System as SystemAllocator};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use harness::fmi::NullSink;
+use harness::master::{Algorithm, Experiment, Simulation};
+use harness::results::NoResults;
+use harness::ssp::{Component, Connection, Endpoint, System, Wiring};
+use support::{ToyUnits, toy_fmu};
+
+struct Counting;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        // SAFETY: forwarded unchanged.
+        unsafe { SystemAllocator.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: forwarded unchanged.
+        unsafe { SystemAllocator.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn allocations_of_a_run(steps: usize, algorithm: Algorithm) -> usize {
+    // Units that convert (m → mm) so the conversion path is exercised too.
+    let source = toy_fmu(
+        "alloc_m",
+        "toy",
+        &ToyUnits {
+            u: None,
+            y: Some("m"),
+        },
+    );
+    let gain = toy_fmu(
+        "alloc_mm",
+        "toy",
+        &ToyUnits {
+            u: Some("mm"),
+            y: None,
+        },
+    );
+    let endpoint = |s: &str| Endpoint::parse(s).unwrap();
+    let system = System {
+        name: "alloc".into(),
+        components: vec![
+            Component {
+                name: "source".into(),
+                source,
+            },
+            Component {
+                name: "gain".into(),
+                source: gain,
+            },
+        ],
+        wiring: Wiring::Explicit(vec![
+            Connection {
+                start: endpoint("source.y"),
+                end: endpoint("gain.u"),
+            },
+            Connection {
+                start: endpoint("gain.y"),
+                end: endpoint("source.u"),
+            },
+        ]),
+        parameters: vec![],
+    };
+    let experiment = Experiment {
+        start: 0.0,
+        stop: steps as f64 * 0.001,
+        step: 0.001,
+        algorithm,
+        record_every: 10,
+        tolerance: None,
+    };
+    let mut simulation = Simulation::new(&system, experiment, Arc::new(NullSink)).unwrap();
+    let mut sink = NoResults;
+    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    let outcome = simulation.run(&mut sink, &mut |_| {}).unwrap();
+    let after = ALLOCATIONS.load(Ordering::Relaxed);
+    assert!(outcome.is_complete());
+    assert_eq!(outcome.steps, steps);
+    after - before
+}
+
+#[test]
+fn the_stepping_loop_does_not_allocate() {
+    for algorithm in [Algorithm::Jacobi, Algorithm::GaussSeidel { order: None }] {
+        let short = allocations_of_a_run(20, algorithm.clone());
+        let long = allocations_of_a_run(2000, algorithm.clone());
+        assert_eq!(
+            short, long,
+            "{algorithm:?}: allocations grow with the number of steps"
+        );
+    }
+}
