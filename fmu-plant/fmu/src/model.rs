@@ -1,0 +1,173 @@
+//! The SpinePlant model: parameters and inputs as set through FMI, the plant built from them when
+//! initialisation ends, its state, and the outputs of the current state and inputs.
+
+use crate::saved_state;
+use fmi_export::{Context, DefaultExperiment, Experiment, Model, ModelError, ModelInfo, Variable};
+use fmu_plant::{Plant, PlantError, PlantInputs, PlantOutputs, PlantParams, PlantState};
+use std::sync::Arc;
+
+/// One SpinePlant instance's model.
+#[derive(Clone, Debug)]
+pub struct SpinePlant {
+    /// Parameters as set (validated when the plant is built).
+    pub(crate) params: PlantParams,
+    /// Inputs held over the next step.
+    pub(crate) inputs: PlantInputs,
+    /// Experiment start time (s): the load ramp starts here.
+    pub(crate) start_time_s: f64,
+    /// The plant built from `params` (None until needed or after a parameter changed).
+    pub(crate) plant: Option<Arc<Plant>>,
+    /// The plant's state (None until the plant is built).
+    pub(crate) state: Option<PlantState>,
+    /// Outputs of `state` and `inputs` (valid when `outputs_valid`).
+    pub(crate) outputs: PlantOutputs,
+    pub(crate) outputs_valid: bool,
+}
+
+impl SpinePlant {
+    /// Parameters in effect.
+    pub fn params(&self) -> &PlantParams {
+        &self.params
+    }
+
+    /// Mark the plant for rebuilding after a parameter changed.
+    pub(crate) fn parameter_changed(&mut self) {
+        self.plant = None;
+        self.state = None;
+        self.outputs_valid = false;
+    }
+
+    /// Mark the outputs stale after an input changed.
+    pub(crate) fn input_changed(&mut self) {
+        self.outputs_valid = false;
+    }
+
+    /// Build the plant (if needed) and bring the outputs up to date.
+    fn ensure_plant_and_outputs(&mut self) -> Result<(), ModelError> {
+        if self.plant.is_none() {
+            let plant = Plant::new(self.params.clone()).map_err(|e| {
+                ModelError::error(format!(
+                    "the plant cannot be built from the parameters: {e}"
+                ))
+            })?;
+            let mut state = plant.initial_state();
+            state.time_s = 0.0;
+            self.state = Some(state);
+            self.plant = Some(Arc::new(plant));
+            self.outputs_valid = false;
+        }
+        if !self.outputs_valid {
+            let (Some(plant), Some(state)) = (&self.plant, &self.state) else {
+                return Err(ModelError::error("internal error: plant without state"));
+            };
+            self.outputs = plant.outputs(state, &self.inputs);
+            self.outputs_valid = true;
+        }
+        Ok(())
+    }
+}
+
+fn step_failure(e: PlantError) -> ModelError {
+    match e {
+        PlantError::Unstable { .. } => ModelError::discard(format!(
+            "the spine became unstable, the simulation must stop: {e}"
+        )),
+        PlantError::NewtonFailed { .. } => ModelError::discard(format!(
+            "the plant's implicit integrator failed (typically a collapsing spine), the simulation must stop: {e}"
+        )),
+        other => ModelError::error(other.to_string()),
+    }
+}
+
+impl Model for SpinePlant {
+    fn info() -> ModelInfo {
+        ModelInfo {
+            model_name: "SpinePlant",
+            model_identifier: "SpinePlant",
+            description: "2D corotational beam-column FE model of the lumbar spine (frontal plane, L1-S1) \
+                          with ten Hill muscles and ramped gravity loads (Sharifzadeh-Kermani et al. 2020)",
+            author: "spine-cosim",
+            version: env!("CARGO_PKG_VERSION"),
+            license: "MIT OR Apache-2.0",
+            default_experiment: DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 20.0,
+                tolerance: None,
+                step_size: Some(0.01),
+            },
+            can_handle_variable_communication_step_size: true,
+        }
+    }
+
+    fn variables() -> Vec<Variable<Self>> {
+        crate::variables::table()
+    }
+
+    fn new() -> Self {
+        SpinePlant {
+            params: PlantParams::default(),
+            inputs: PlantInputs::default(),
+            start_time_s: 0.0,
+            plant: None,
+            state: None,
+            outputs: PlantOutputs::default(),
+            outputs_valid: false,
+        }
+    }
+
+    fn setup_experiment(
+        &mut self,
+        experiment: &Experiment,
+        _ctx: &mut Context,
+    ) -> Result<(), ModelError> {
+        self.start_time_s = experiment.start_time;
+        Ok(())
+    }
+
+    fn prepare_outputs(&mut self, _ctx: &mut Context) -> Result<(), ModelError> {
+        self.ensure_plant_and_outputs()
+    }
+
+    fn exit_initialization(&mut self, ctx: &mut Context) -> Result<(), ModelError> {
+        self.ensure_plant_and_outputs()?;
+        if let Some(plant) = &self.plant {
+            ctx.event(&format!(
+                "plant built: {} free dofs, loads {:?} N, D = {} mm, {:?} beams",
+                plant.n_dofs(),
+                self.params.loads_n,
+                self.params.origin_distance_mm,
+                self.params.theory
+            ));
+        }
+        Ok(())
+    }
+
+    fn do_step(
+        &mut self,
+        _current_time: f64,
+        step: f64,
+        ctx: &mut Context,
+    ) -> Result<(), ModelError> {
+        self.ensure_plant_and_outputs()?;
+        let (Some(plant), Some(state)) = (&self.plant, &mut self.state) else {
+            return Err(ModelError::error("internal error: plant without state"));
+        };
+        let report = plant
+            .advance(state, &self.inputs, step)
+            .map_err(step_failure)?;
+        for w in &report.warnings {
+            ctx.warning(w);
+        }
+        self.outputs = plant.outputs(state, &self.inputs);
+        self.outputs_valid = true;
+        Ok(())
+    }
+
+    fn write_state(&self, out: &mut Vec<u8>) {
+        saved_state::write(self, out);
+    }
+
+    fn read_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+        saved_state::read(self, bytes)
+    }
+}
