@@ -354,10 +354,11 @@ impl Controller for PidController {
         let u = self.commands(m)?;
         Ok(std::array::from_fn(|muscle| {
             let u = u[muscle / 2];
+            // `+ 0.0` turns the −0.0 of clamping −0.0 into +0.0, so that "off" reads as 0.
             if muscle % 2 == 1 {
-                u.clamp(0.0, 1.0)
+                u.clamp(0.0, 1.0) + 0.0
             } else {
-                (-u).clamp(0.0, 1.0)
+                (-u).clamp(0.0, 1.0) + 0.0
             }
         }))
     }
