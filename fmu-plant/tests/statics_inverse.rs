@@ -1,0 +1,132 @@
+//! Static inverse, all five load cases: equilibrium, one muscle per level, targets held, mesh
+//! convergence; and the stability of the resulting posture with activations frozen.
+
+use fmu_plant::names::MUSCLE_NAMES;
+use fmu_plant::statics::{self, StaticSolution};
+use fmu_plant::{Plant, PlantParams};
+
+/// Issue 2: the static-inverse equilibrium residual must be at most 1e-8 N.
+const RESIDUAL_LIMIT_N: f64 = 1e-8;
+/// Issue 2: the muscle forces for 1, 2, 4 and 8 elements per segment within 1 N of each other.
+const MESH_SPREAD_LIMIT_N: f64 = 1.0;
+
+fn solve(case: u8, elements_per_segment: usize) -> (Plant, StaticSolution) {
+    let mut params = PlantParams::case(case).unwrap();
+    params.elements_per_segment = elements_per_segment;
+    let plant = Plant::new(params).unwrap();
+    let solution = statics::static_inverse(&plant)
+        .unwrap_or_else(|e| panic!("case {case}, {elements_per_segment} el/seg: {e}"));
+    (plant, solution)
+}
+
+fn max_abs(v: &[f64]) -> f64 {
+    v.iter().fold(0.0, |m, x| m.max(x.abs()))
+}
+
+#[test]
+fn every_case_is_in_equilibrium_with_one_muscle_per_level_at_the_targets() {
+    for case in 1..=5 {
+        let (plant, s) = solve(case, 1);
+        // Recompute the residual with the plant's own function, independently of the report.
+        let (r, _) = plant.static_residual_and_tangent(&s.displacement, &s.activation, s.time_s);
+        let residual = max_abs(&r);
+        assert!(
+            residual <= RESIDUAL_LIMIT_N,
+            "case {case}: residual {residual:e} N"
+        );
+        assert!(
+            s.residual_n <= RESIDUAL_LIMIT_N,
+            "case {case}: reported {:e}",
+            s.residual_n
+        );
+        for level in 0..5 {
+            let (left, right) = (s.activation[2 * level], s.activation[2 * level + 1]);
+            let active = [left, right].iter().filter(|&&a| a > 0.0).count();
+            assert_eq!(
+                active, 1,
+                "case {case} level {level}: activations {left}, {right}"
+            );
+            assert!((0.0..=1.0).contains(&left) && (0.0..=1.0).contains(&right));
+            let dz = s.displacement[plant.vertebra_dofs(level)[1]];
+            assert_eq!(
+                dz, 0.0,
+                "case {case} level {level}: vertebra u_z must be held at 0"
+            );
+            // Node output z equals the Table 2 target (rounding of x0 + u only).
+            let target = plant.reference_position_mm(level)[1];
+            assert!((s.outputs.nodes[level].z_mm - target).abs() < 1e-12);
+        }
+        // Without passive force only the active muscle pulls.
+        for (m, name) in MUSCLE_NAMES.iter().enumerate() {
+            if s.activation[m] == 0.0 {
+                assert_eq!(s.muscle_force_n[m], 0.0, "case {case} {name}");
+            } else {
+                assert!(s.muscle_force_n[m] > 0.0, "case {case} {name}");
+            }
+        }
+    }
+}
+
+#[test]
+fn muscle_forces_converge_with_the_mesh() {
+    for case in 1..=5 {
+        let forces: Vec<[f64; 10]> = [1, 2, 4, 8]
+            .iter()
+            .map(|&k| solve(case, k).1.muscle_force_n)
+            .collect();
+        for m in 0..10 {
+            let lo = forces.iter().map(|f| f[m]).fold(f64::INFINITY, f64::min);
+            let hi = forces
+                .iter()
+                .map(|f| f[m])
+                .fold(f64::NEG_INFINITY, f64::max);
+            assert!(
+                hi - lo <= MESH_SPREAD_LIMIT_N,
+                "case {case} {}: forces {:?} spread {} N",
+                MUSCLE_NAMES[m],
+                forces.iter().map(|f| f[m]).collect::<Vec<_>>(),
+                hi - lo
+            );
+        }
+    }
+}
+
+#[test]
+fn passive_force_solution_is_in_equilibrium() {
+    let mut params = PlantParams::case(3).unwrap();
+    params.passive_force = true;
+    let plant = Plant::new(params).unwrap();
+    let s = statics::static_inverse(&plant).unwrap();
+    let (r, _) = plant.static_residual_and_tangent(&s.displacement, &s.activation, s.time_s);
+    assert!(
+        max_abs(&r) <= RESIDUAL_LIMIT_N,
+        "residual {:e}",
+        max_abs(&r)
+    );
+    // Every muscle carries passive force; the inactive ones only that.
+    assert!(
+        s.muscle_force_n.iter().all(|&f| f > 0.0),
+        "{:?}",
+        s.muscle_force_n
+    );
+}
+
+#[test]
+fn frozen_activation_posture_is_not_stable_in_open_loop() {
+    // Model spec: with activations frozen at their steady values the tangent stiffness is not
+    // positive definite. Verified here for every case (the count is reported, not assumed).
+    for case in 1..=5 {
+        let (plant, s) = solve(case, 1);
+        let report = statics::stability(&plant, &s.displacement, &s.activation, s.time_s);
+        assert_eq!(report.eigenvalues.len(), plant.n_dofs());
+        assert!(
+            report.eigenvalues.windows(2).all(|w| w[0] <= w[1]),
+            "ascending"
+        );
+        assert!(
+            report.negative_count >= 1,
+            "case {case}: eigenvalues {:?}",
+            report.eigenvalues
+        );
+    }
+}
