@@ -4,7 +4,7 @@
 //!     proportional-derivative feedback on each level's Z that keeps the posture;
 //! (b) cost per step of the same controlled run (first 2 s) for 1, 4, 16 and 64 elements per
 //!     segment.
-//! Prints medians over a few repetitions. Options: `--quick` (fewer repetitions).
+//! Prints medians over a few repetitions of the thread's CPU time (the machine is shared). Options: `--quick` (fewer repetitions), `--only-a` (skip (b)).
 
 use std::time::Instant;
 
@@ -79,13 +79,15 @@ const KD_S_PER_MM: f64 = 0.002;
 
 /// Runs the controlled case for `steps` steps of `h`; returns (wall seconds, max |e| at the end
 /// in mm, Newton iterations).
-fn run(plant: &Plant, hold: &[f64; 5], steps: usize, h: f64) -> (f64, f64, usize) {
+fn run(plant: &Plant, hold: &[f64; 5], steps: usize, h: f64) -> (f64, f64, usize, usize, usize) {
     let mut state = plant.initial_state();
     let mut inputs = PlantInputs::default();
     let z_ref: [f64; 5] = std::array::from_fn(|k| plant.reference_position_mm(k)[1]);
     let dofs: [[usize; 3]; 5] = std::array::from_fn(|k| plant.vertebra_dofs(k));
     let mut iterations = 0;
-    let start = Instant::now();
+    let mut evaluations = 0;
+    let mut updates = 0;
+    let start = Clock::start();
     for _ in 0..steps {
         let lf = plant.load_factor(state.time_s);
         let mut s = [0.0; 5];
@@ -96,15 +98,50 @@ fn run(plant: &Plant, hold: &[f64; 5], steps: usize, h: f64) -> (f64, f64, usize
         }
         inputs.activation = activations_from_signed(&s);
         match plant.advance(&mut state, &inputs, h) {
-            Ok(r) => iterations += r.newton_iterations,
+            Ok(r) => {
+                iterations += r.newton_iterations;
+                evaluations += r.residual_evaluations;
+                updates += r.tangent_updates;
+            }
             Err(e) => panic!("controlled run failed: {e}"),
         }
     }
-    let wall = start.elapsed().as_secs_f64();
+    let wall = start.elapsed().0;
     let err = (0..5)
         .map(|k| (state.displacement[dofs[k][1]] + z_ref[k] - z_ref[k]).abs())
         .fold(0.0, f64::max);
-    (wall, err, iterations)
+    (wall, err, iterations, evaluations, updates)
+}
+
+/// CPU time of this thread (s) from /proc/thread-self/schedstat (Linux; the machine is shared,
+/// so wall time includes time spent descheduled). Falls back to wall time elsewhere.
+struct Clock {
+    wall: Instant,
+    cpu: Option<f64>,
+}
+
+fn thread_cpu_s() -> Option<f64> {
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: f64 = text.split_whitespace().next()?.parse().ok()?;
+    Some(ns * 1e-9)
+}
+
+impl Clock {
+    fn start() -> Self {
+        Clock {
+            wall: Instant::now(),
+            cpu: thread_cpu_s(),
+        }
+    }
+
+    /// Elapsed (cpu or wall seconds, wall seconds).
+    fn elapsed(&self) -> (f64, f64) {
+        let wall = self.wall.elapsed().as_secs_f64();
+        match (self.cpu, thread_cpu_s()) {
+            (Some(a), Some(b)) => (b - a, wall),
+            _ => (wall, wall),
+        }
+    }
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -114,6 +151,7 @@ fn median(mut v: Vec<f64>) -> f64 {
 
 fn main() {
     let quick = std::env::args().any(|a| a == "--quick");
+    let only_a = std::env::args().any(|a| a == "--only-a");
     let reps = if quick { 3 } else { 7 };
     let h = 1e-3;
 
@@ -121,7 +159,7 @@ fn main() {
     let hold = holding_activations(&plant);
     println!("case 1 holding signed activations (+ right, - left): {hold:?}");
     let mut walls = Vec::new();
-    let mut last = (0.0, 0.0, 0);
+    let mut last = (0.0, 0.0, 0, 0, 0);
     for _ in 0..reps {
         last = run(&plant, &hold, 20_000, h);
         walls.push(last.0);
@@ -129,13 +167,19 @@ fn main() {
     let med = median(walls);
     println!(
         "(a) case 1, 20 s at 1 ms, 1 element/segment: median {:.2} ms ({:.3} us/step), \
-         {:.2} Newton iterations/step, final max |e| = {:.2e} mm",
+         {:.2} Newton iterations, {:.2} residual evaluations, {:.4} tangent updates per step, \
+         final max |e| = {:.2e} mm",
         med * 1e3,
         med / 20_000.0 * 1e6,
         last.2 as f64 / 20_000.0,
+        last.3 as f64 / 20_000.0,
+        last.4 as f64 / 20_000.0,
         last.1
     );
 
+    if only_a {
+        return;
+    }
     for k in [1usize, 4, 16, 64] {
         let plant = Plant::new(PlantParams {
             elements_per_segment: k,
@@ -145,7 +189,7 @@ fn main() {
         let hold = holding_activations(&plant);
         let steps = 2000;
         let mut walls = Vec::new();
-        let mut last = (0.0, 0.0, 0);
+        let mut last = (0.0, 0.0, 0, 0, 0);
         for _ in 0..reps.min(5) {
             last = run(&plant, &hold, steps, h);
             walls.push(last.0);
@@ -153,10 +197,13 @@ fn main() {
         let med = median(walls);
         println!(
             "(b) {k:>2} elements/segment ({:>3} dofs): median {:.3} us/step, \
-             {:.2} Newton iterations/step, max |e| at 2 s = {:.2e} mm",
+             {:.2} Newton iterations, {:.2} residual evaluations, {:.4} tangent updates per step, \
+             max |e| at 2 s = {:.2e} mm",
             plant.n_dofs(),
             med / steps as f64 * 1e6,
             last.2 as f64 / steps as f64,
+            last.3 as f64 / steps as f64,
+            last.4 as f64 / steps as f64,
             last.1
         );
     }

@@ -86,14 +86,21 @@ impl BandMatrix {
 
     /// y = A x (before factorisation).
     pub fn mul_vec(&self, x: &[f64], y: &mut [f64]) {
-        for (i, yi) in y.iter_mut().enumerate().take(self.n) {
-            let j0 = i.saturating_sub(self.kl);
-            let j1 = (i + self.ku).min(self.n - 1);
-            let mut s = 0.0;
-            for (j, xj) in x.iter().enumerate().take(j1 + 1).skip(j0) {
-                s += self.data[self.idx(i, j)] * xj;
+        let n = self.n;
+        let kv = self.kl + self.ku;
+        y[..n].iter_mut().for_each(|v| *v = 0.0);
+        // Column by column: column j holds rows j-ku ..= j+kl at offsets kv + i - j.
+        for j in 0..n {
+            let xj = x[j];
+            if xj == 0.0 {
+                continue;
             }
-            *yi = s;
+            let i0 = j.saturating_sub(self.ku);
+            let i1 = (j + self.kl).min(n - 1);
+            let col = &self.data[j * self.ld + kv + i0 - j..j * self.ld + kv + i1 - j + 1];
+            for (yi, a) in y[i0..=i1].iter_mut().zip(col) {
+                *yi += a * xj;
+            }
         }
     }
 
@@ -168,6 +175,7 @@ impl BandMatrix {
         let n = self.n;
         let kl = self.kl;
         let kv = self.ku + self.kl;
+        let ld = self.ld;
         for j in 0..n {
             let p = self.pivots[j];
             if p != j {
@@ -175,18 +183,23 @@ impl BandMatrix {
             }
             let km = kl.min(n - 1 - j);
             let bj = b[j];
-            if bj != 0.0 {
-                for i in 1..=km {
-                    b[j + i] -= self.data[self.idx(j + i, j)] * bj;
+            if bj != 0.0 && km > 0 {
+                let col = &self.data[j * ld + kv + 1..j * ld + kv + 1 + km];
+                for (bi, l) in b[j + 1..=j + km].iter_mut().zip(col) {
+                    *bi -= l * bj;
                 }
             }
         }
         for j in (0..n).rev() {
-            b[j] /= self.data[self.idx(j, j)];
+            let col = &self.data[j * ld..j * ld + kv + 1];
+            b[j] /= col[kv];
             let bj = b[j];
             let i0 = j.saturating_sub(kv);
-            for i in i0..j {
-                b[i] -= self.data[self.idx(i, j)] * bj;
+            if bj != 0.0 {
+                let uc = &col[kv + i0 - j..kv];
+                for (bi, u) in b[i0..j].iter_mut().zip(uc) {
+                    *bi -= u * bj;
+                }
             }
         }
     }

@@ -74,6 +74,8 @@ pub struct BeamElement {
     pub chord_mm: [f64; 2],
     /// Reference length L0 (mm).
     pub length_mm: f64,
+    /// Reference chord direction (cos β0, sin β0).
+    pub direction0: [f64; 2],
     /// Axial stiffness EA/L0 (N/mm).
     pub axial_stiffness: f64,
     /// Bending stiffness [k11, k12, k22] of the local law (N·mm/rad).
@@ -95,6 +97,7 @@ impl BeamElement {
         BeamElement {
             chord_mm,
             length_mm: l0,
+            direction0: [chord_mm[0] / l0, chord_mm[1] / l0],
             axial_stiffness: section.ea_n / l0,
             bending_stiffness: [kb * (4.0 + phi), kb * (2.0 - phi), kb * (4.0 + phi)],
         }
@@ -105,12 +108,12 @@ impl BeamElement {
     pub fn local_state(&self, d: &[f64; 6]) -> LocalState {
         let dx = self.chord_mm[0] + d[3] - d[0];
         let dz = self.chord_mm[1] + d[4] - d[1];
-        let ln = dx.hypot(dz);
-        let c = dx / ln;
-        let s = dz / ln;
+        let ln = (dx * dx + dz * dz).sqrt();
+        let inv_ln = 1.0 / ln;
+        let c = dx * inv_ln;
+        let s = dz * inv_ln;
         let l0 = self.length_mm;
-        let c0 = self.chord_mm[0] / l0;
-        let s0 = self.chord_mm[1] / l0;
+        let [c0, s0] = self.direction0;
         // Chord rotation β - β0 in (-π, π].
         let rot = (c0 * s - s0 * c).atan2(c0 * c + s0 * s);
         let t1 = wrap_angle(d[2] - rot);

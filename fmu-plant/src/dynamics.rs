@@ -79,6 +79,10 @@ pub struct StepReport {
     pub substeps: usize,
     /// Total Newton iterations (linear solves) over all sub-steps.
     pub newton_iterations: usize,
+    /// Residual evaluations over all sub-steps (each is one assembly of the forces).
+    pub residual_evaluations: usize,
+    /// Iteration-matrix assemblies and factorisations (modified Newton refreshes).
+    pub tangent_updates: usize,
     /// Warnings, e.g. the first clamping of a muscle's activation.
     pub warnings: Vec<String>,
 }
@@ -339,32 +343,41 @@ impl Plant {
         let max_mass = self.mass.iter().fold(0.0f64, |m, &x| m.max(x));
         let ref_force: f64 = p.loads_n.iter().map(|x| x.abs()).sum::<f64>()
             + extra.iter().map(|x| x.abs()).sum::<f64>()
-            + N_MUSCLES as f64 * p.f_max_n;
+            + p.f_max_n
+                * (1.5 * act.iter().sum::<f64>() + if p.passive_force { 10.0 } else { 0.0 });
+        // Round-off floor of the residual: inertia and force terms at 1e-14 / 1e-13 relative.
+        let base_tol = p.newton_tolerance_n + 1e-14 * max_mass / bh2 + 1e-13 * ref_force;
         let mut prev_norm = f64::INFINITY;
         let mut stale_iters = 0usize;
-        for _ in 0..p.max_newton_iterations {
+        for it in 0..=p.max_newton_iterations {
             // Kinematics of the iterate and α-point quantities.
-            for i in 0..n {
-                ws.a[i] = (ws.u[i] - ws.un[i] - h * ws.vn[i]) / bh2 - (0.5 / b - 1.0) * ws.an[i];
-                ws.v[i] = ws.vn[i] + h * ((1.0 - g) * ws.an[i] + g * ws.a[i]);
-                ws.ua[i] = (1.0 - af) * ws.u[i] + af * ws.un[i];
-                ws.va[i] = (1.0 - af) * ws.v[i] + af * ws.vn[i];
-            }
+            Self::kinematics(ws, h, af, g, b);
             let refresh = ws.jac_h != h || stale_iters >= 6;
             self.residual(ws, act, extra, t_alpha, refresh, h);
+            report.residual_evaluations += 1;
+            report.tangent_updates += refresh as usize;
             let norm = inf_norm(&ws.r);
             if !norm.is_finite() {
                 return Err(StepFailure::Newton { residual: norm });
             }
-            let tol = p.newton_tolerance_n
-                + 1e-14 * max_mass / bh2 * (1.0 + inf_norm(&ws.u))
-                + 1e-13 * ref_force;
-            if norm <= tol {
+            let tol = base_tol + 1e-14 * max_mass / bh2 * inf_norm(&ws.u);
+            // The predictor is accepted at `tol`. Once iterating, go on to tol/10 (one cheap
+            // modified-Newton iteration, usually) so that the next steps start below `tol` and
+            // need no iteration at all; accept at `tol` when the iterates stagnate (round-off).
+            let target = if it == 0 { tol } else { 0.1 * tol };
+            if norm <= target
+                || (norm <= tol && (norm > 0.5 * prev_norm || it == p.max_newton_iterations))
+            {
                 return self.check_deflection(ws);
+            }
+            if it == p.max_newton_iterations {
+                return Err(StepFailure::Newton { residual: norm });
             }
             if !refresh && norm > 0.25 * prev_norm {
                 // Stale matrix contracting too slowly: rebuild at this iterate.
                 self.residual(ws, act, extra, t_alpha, true, h);
+                report.residual_evaluations += 1;
+                report.tangent_updates += 1;
                 stale_iters = 0;
             } else if !refresh {
                 stale_iters += 1;
@@ -380,10 +393,28 @@ impl Plant {
             for i in 0..n {
                 ws.u[i] += ws.r[i];
             }
+            // Increment criterion: a correction below `newton_increment_tolerance_mm` from a
+            // residual already near the tolerance ends the iteration without another assembly.
+            if norm <= 100.0 * tol && inf_norm(&ws.r) <= p.newton_increment_tolerance_mm {
+                Self::kinematics(ws, h, af, g, b);
+                return self.check_deflection(ws);
+            }
         }
-        // Final check after the last update.
-        let norm = inf_norm(&ws.r);
-        Err(StepFailure::Newton { residual: norm })
+        Err(StepFailure::Newton {
+            residual: prev_norm,
+        })
+    }
+
+    /// Newmark kinematics of the iterate ws.u: a, v and the α-point values ua, va.
+    #[inline]
+    fn kinematics(ws: &mut Workspace, h: f64, af: f64, g: f64, b: f64) {
+        let bh2 = b * h * h;
+        for i in 0..ws.u.len() {
+            ws.a[i] = (ws.u[i] - ws.un[i] - h * ws.vn[i]) / bh2 - (0.5 / b - 1.0) * ws.an[i];
+            ws.v[i] = ws.vn[i] + h * ((1.0 - g) * ws.an[i] + g * ws.a[i]);
+            ws.ua[i] = (1.0 - af) * ws.u[i] + af * ws.un[i];
+            ws.va[i] = (1.0 - af) * ws.v[i] + af * ws.vn[i];
+        }
     }
 
     /// Dynamic residual R = f_net(uα, vα) - C0 vα - M aα into ws.r; with `tangent`, also the
@@ -431,7 +462,14 @@ impl Plant {
         } else {
             self.assemble::<BandMatrix>(&ws.ua, Some(&ws.va), act, t_alpha, extra, &mut ws.r, None);
         }
-        self.damping0.mul_vec(&ws.va, &mut ws.cv);
+        if self.damping_is_diagonal {
+            let a = self.params.rayleigh_alpha_per_s;
+            for i in 0..n {
+                ws.cv[i] = a * self.mass[i] * ws.va[i];
+            }
+        } else {
+            self.damping0.mul_vec(&ws.va, &mut ws.cv);
+        }
         for i in 0..n {
             let a_alpha = (1.0 - am) * ws.a[i] + am * ws.an[i];
             ws.r[i] -= ws.cv[i] + self.mass[i] * a_alpha;

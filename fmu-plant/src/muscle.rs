@@ -41,6 +41,18 @@ pub fn force_velocity(xi: f64) -> (f64, f64) {
     (v, d)
 }
 
+/// f_v(ξ) of Eq. 3 without its derivative.
+#[inline]
+pub fn force_velocity_value(xi: f64) -> f64 {
+    let arg = (paper::EQ3_FV_D * xi + paper::EQ3_FV_E).clamp(-50.0, 50.0);
+    let q = -paper::EQ3_FV_C * arg.sinh();
+    if q > 700.0 {
+        0.0
+    } else {
+        paper::EQ3_FV_A / (paper::EQ3_FV_B + q.exp())
+    }
+}
+
 /// Passive force-length relation f_p(λ) of Eq. 4 and its derivative.
 #[inline]
 pub fn passive_force_length(lambda: f64) -> (f64, f64) {
@@ -100,7 +112,7 @@ impl Muscle {
     pub fn tension(&self, l: f64, ldot: f64, alpha: f64) -> f64 {
         let lam = l / self.rest_length_mm;
         let (fl, _) = force_length(lam);
-        let (fv, _) = force_velocity(ldot / self.max_velocity_mm_per_s());
+        let fv = force_velocity_value(ldot / self.max_velocity_mm_per_s());
         let fp = if self.passive {
             passive_force_length(lam).0
         } else {
@@ -109,13 +121,26 @@ impl Muscle {
         self.f_max_n * (alpha * fl * fv + fp)
     }
 
+    /// Force on the node (x, z) = -F e (N) at node position `x_mm` and velocity `v_mm_per_s`,
+    /// without derivatives (the residual-only path of the integrator).
+    #[inline]
+    pub fn force_on_node(&self, x_mm: [f64; 2], v_mm_per_s: [f64; 2], alpha: f64) -> [f64; 2] {
+        let dx = x_mm[0] - self.origin_mm[0];
+        let dz = x_mm[1] - self.origin_mm[1];
+        let l = (dx * dx + dz * dz).sqrt();
+        let e = [dx / l, dz / l];
+        let ldot = e[0] * v_mm_per_s[0] + e[1] * v_mm_per_s[1];
+        let f = self.tension(l, ldot, alpha);
+        [-f * e[0], -f * e[1]]
+    }
+
     /// Force on the node at current node position `x_mm` and velocity `v_mm_per_s`, with the
     /// stiffness and damping contributions (including ∂l̇/∂x through the line of action).
     #[inline]
     pub fn response(&self, x_mm: [f64; 2], v_mm_per_s: [f64; 2], alpha: f64) -> MuscleResponse {
         let dx = x_mm[0] - self.origin_mm[0];
         let dz = x_mm[1] - self.origin_mm[1];
-        let l = dx.hypot(dz);
+        let l = (dx * dx + dz * dz).sqrt();
         let e = [dx / l, dz / l];
         let ldot = e[0] * v_mm_per_s[0] + e[1] * v_mm_per_s[1];
         let l0 = self.rest_length_mm;

@@ -77,6 +77,10 @@ pub struct PlantParams {
     pub min_substep_s: f64,
     /// Newton convergence: infinity norm of the dynamic residual (N, N·mm on rotations), default 1e-7.
     pub newton_tolerance_n: f64,
+    /// Newton convergence, second criterion: a Newton correction with infinity norm below this
+    /// (mm, rad), computed from a residual within 100 × `newton_tolerance_n`, ends the iteration
+    /// without one more assembly. Default 1e-10 mm (forces of ~1e-7 N on the stiffest dofs).
+    pub newton_increment_tolerance_mm: f64,
     /// Newton iterations allowed per sub-step before it is halved. Default 30.
     pub max_newton_iterations: usize,
     /// Instability bound: |Z - Z_ref| of any vertebra node beyond it gives `Unstable` (mm).
@@ -111,6 +115,7 @@ impl Default for PlantParams {
             max_substep_s: 1e-3,
             min_substep_s: 1e-6,
             newton_tolerance_n: 1e-7,
+            newton_increment_tolerance_mm: 1e-10,
             max_newton_iterations: 30,
             lateral_deflection_bound_mm: 20.0,
         }
@@ -229,6 +234,10 @@ impl PlantParams {
             ));
         }
         positive("newton_tolerance_n", self.newton_tolerance_n)?;
+        positive(
+            "newton_increment_tolerance_mm",
+            self.newton_increment_tolerance_mm,
+        )?;
         if !(1..=1000).contains(&self.max_newton_iterations) {
             return Err(PlantError::invalid_parameter(
                 "max_newton_iterations",

@@ -38,6 +38,8 @@ pub struct Plant {
     pub(crate) stiffness0: BandMatrix,
     /// Rayleigh damping C0 = α M + β K0 (banded).
     pub(crate) damping0: BandMatrix,
+    /// Whether C0 is diagonal (β = 0), so that C0 v = α M v.
+    pub(crate) damping_is_diagonal: bool,
     pub(crate) integrator: GeneralisedAlpha,
     pub(crate) workspace: Mutex<Workspace>,
 }
@@ -55,6 +57,7 @@ impl Clone for Plant {
             mass: self.mass.clone(),
             stiffness0: self.stiffness0.clone(),
             damping0: self.damping0.clone(),
+            damping_is_diagonal: self.damping_is_diagonal,
             integrator: self.integrator,
             workspace: Mutex::new(Workspace::new(self.mesh.n_dofs())),
         }
@@ -141,6 +144,7 @@ impl Plant {
             mass[b + 1] += params.vertebra_mass_t;
             mass[b + 2] += params.vertebra_mass_t * r2;
         }
+        let damping_is_diagonal = params.rayleigh_beta_s == 0.0;
         let mut plant = Plant {
             integrator: GeneralisedAlpha::new(params.rho_infinity),
             params,
@@ -153,6 +157,7 @@ impl Plant {
             mass,
             stiffness0: BandMatrix::new(n, HALF_BANDWIDTH, HALF_BANDWIDTH),
             damping0: BandMatrix::new(n, HALF_BANDWIDTH, HALF_BANDWIDTH),
+            damping_is_diagonal,
             workspace: Mutex::new(Workspace::new(n)),
         };
         let zero = vec![0.0; n];
@@ -259,9 +264,9 @@ impl Plant {
         f_int.iter_mut().for_each(|x| *x = 0.0);
         for (e, el) in self.elements.iter().enumerate() {
             let d = self.element_dofs(e, u);
-            // Local dof j of the element maps to global dof (base + j), skipping S1's three.
-            let base = 3 * e; // global index of local dof 0 plus 3
+            // Local dof i of the element is global dof 3e - 3 + i (S1's three are dropped).
             let lo = if e == 0 { 3 } else { 0 };
+            let base = 3 * e;
             match tangent.as_mut() {
                 Some((sink, scale)) => {
                     let (f, k) = el.force_and_tangent(&d);
@@ -274,8 +279,9 @@ impl Plant {
                 }
                 None => {
                     let f = el.force(&d);
-                    for i in lo..6 {
-                        f_int[base + i - 3] += f[i];
+                    let dst = &mut f_int[base + lo - 3..base + 3];
+                    for (x, fi) in dst.iter_mut().zip(&f[lo..]) {
+                        *x += fi;
                     }
                 }
             }
@@ -322,10 +328,16 @@ impl Plant {
             if alpha == 0.0 && !muscle.passive {
                 continue;
             }
+            let Some(s) = sink.as_mut() else {
+                let f = muscle.force_on_node(x, vel, alpha);
+                f_net[b] += f[0];
+                f_net[b + 1] += f[1];
+                continue;
+            };
             let r = muscle.response(x, vel, alpha);
             f_net[b] += r.force_n[0];
             f_net[b + 1] += r.force_n[1];
-            if let Some(s) = sink.as_mut() {
+            {
                 for i in 0..2 {
                     for j in 0..2 {
                         s.add_entry(b + i, b + j, ks * r.stiffness[i][j] + cs * r.damping[i][j]);
