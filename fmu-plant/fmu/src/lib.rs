@@ -7,6 +7,7 @@
 //! initialisation ends. See [`variables`] for the table and `documentation/_main.html` for the user's
 //! view.
 
+pub mod documentation;
 pub mod model;
 pub mod saved_state;
 pub mod variables;
