@@ -1,5 +1,37 @@
 //! `spine-cosim`: command-line front end of the harness.
-fn main() {
-    eprintln!("spine-cosim: no subcommands yet");
-    std::process::exit(2);
+//!
+//! One enum of subcommands; each subcommand is a module under `harness/src/cli/` with an `Args`
+//! struct and a `run` function. Adding one is a variant here, its match arm, and a new module.
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+use harness::cli;
+
+/// Co-simulation of the lumbar-spine plant and its muscle controllers (Sharifzadeh-Kermani et al.
+/// 2020). Units everywhere: mm, N, s, rad, N·mm.
+#[derive(Parser, Debug)]
+#[command(name = "spine-cosim", version)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Static analyses of the plant for one load case: the static inverse (default) or the
+    /// follower-load equilibrium; no FMU involved.
+    Statics(cli::statics::StaticsArgs),
+}
+
+fn main() -> ExitCode {
+    let parsed = match Cli::try_parse() {
+        Ok(parsed) => parsed,
+        Err(err) => return cli::report_parse_error(err),
+    };
+    let mut stdout = std::io::stdout().lock();
+    let result = match parsed.command {
+        Command::Statics(args) => cli::statics::run(&args, &mut stdout),
+    };
+    cli::finish(result)
 }
