@@ -3,7 +3,7 @@
 
 use fmu_plant::names::MUSCLE_NAMES;
 use fmu_plant::statics::{self, StaticSolution};
-use fmu_plant::{Plant, PlantParams};
+use fmu_plant::{Plant, PlantInputs, PlantParams};
 
 /// Issue 2: the static-inverse equilibrium residual must be at most 1e-8 N.
 const RESIDUAL_LIMIT_N: f64 = 1e-8;
@@ -123,10 +123,44 @@ fn frozen_activation_posture_is_not_stable_in_open_loop() {
             report.eigenvalues.windows(2).all(|w| w[0] <= w[1]),
             "ascending"
         );
-        assert!(
-            report.negative_count >= 1,
+        // What we found (not assumed): exactly one negative eigenvalue in every case, a lateral
+        // sway growing toward L1. The count does not depend on how the dofs are scaled
+        // (Sylvester's law of inertia), so the mixed units of the matrix do not matter here.
+        assert_eq!(
+            report.negative_count, 1,
             "case {case}: eigenvalues {:?}",
             report.eigenvalues
+        );
+    }
+}
+
+#[test]
+fn the_dynamic_plant_rests_at_the_static_inverse_state() {
+    // Statics and dynamics must solve the same equations: started at the static-inverse state
+    // with its activations held, the dynamic plant stays there. The posture is unstable in open
+    // loop (one negative eigenvalue), so any mismatch grows: activations 0.1 % low move case 1 by
+    // 0.06 mm in these 0.1 s, while the true equilibrium does not move at all (measured: 0). The
+    // bound 1e-4 mm (or rad) sits far below the first and far above rounding.
+    for case in 1..=5 {
+        let (plant, s) = solve(case, 1);
+        let mut state = plant.initial_state();
+        state.time_s = s.time_s;
+        state.displacement = s.displacement.clone();
+        let inputs = PlantInputs {
+            activation: s.activation,
+            extra_load_n: [0.0; 5],
+        };
+        for _ in 0..100 {
+            plant.advance(&mut state, &inputs, 1e-3).unwrap();
+        }
+        let drift = state
+            .displacement
+            .iter()
+            .zip(&s.displacement)
+            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        assert!(
+            drift < 1e-4,
+            "case {case}: drift {drift:e} mm (or rad) in 0.1 s"
         );
     }
 }

@@ -80,9 +80,9 @@ pub struct NodeSummary {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct StabilitySummary {
     /// Eigenvalues, ascending, of the symmetric part of the tangent stiffness −∂r/∂u with
-    /// activations frozen. Mixed units: N/mm (translations), N·mm/rad (rotations), N (coupling).
+    /// activations frozen, unscaled in the plant's dofs (mixed units: N/mm, N/rad, N·mm/rad).
     pub eigenvalues: Vec<f64>,
-    /// How many eigenvalues are negative (< 0).
+    /// How many eigenvalues are negative (< 0); independent of the dof scaling.
     pub negative_count: usize,
 }
 

@@ -11,10 +11,13 @@ use nalgebra::{DMatrix, SymmetricEigen};
 /// The spectrum of the symmetric tangent stiffness at a static state.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StabilityReport {
-    /// Eigenvalues of (K + Kᵀ)/2, K = −∂r/∂u, ascending. Mixed units: N/mm for translational,
-    /// N·mm/rad² · rad for rotational dofs (N·mm), N for the coupling (the matrix is not scaled).
+    /// Eigenvalues of (K + Kᵀ)/2, K = −∂r/∂u, ascending, of the unscaled matrix in the plant's
+    /// dofs: its entries are N/mm (translation–translation), N/rad (translation–rotation) and
+    /// N·mm/rad (rotation–rotation), so the eigenvalues mix those units and their magnitudes
+    /// depend on the dof scaling.
     pub eigenvalues: Vec<f64>,
-    /// How many eigenvalues are strictly negative.
+    /// How many eigenvalues are strictly negative. Unlike the magnitudes, this count does not
+    /// depend on how the dofs are scaled (Sylvester's law of inertia).
     pub negative_count: usize,
 }
 
