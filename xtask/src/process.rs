@@ -87,30 +87,88 @@ impl TestCounts {
     }
 }
 
-/// Runs `command` with its stdout echoed line by line (stderr inherited) and returns its exit
-/// status and the test counts of the closing lines it printed.
-pub fn run_counting(command: &mut Command) -> Result<(ExitStatus, TestCounts)> {
+/// What a child printed that the summary reports: test counts, failed tests, and the source
+/// locations of compiler or clippy diagnostics.
+#[derive(Debug, Default, Clone, PartialEq, Eq)]
+pub struct Findings {
+    /// Counts from the closing lines of cargo test and pytest.
+    pub counts: TestCounts,
+    /// Failed tests: cargo's `test NAME ... FAILED` and pytest's `FAILED NAME` / `ERROR NAME`.
+    pub failed_tests: Vec<String>,
+    /// Files named by diagnostics (`  --> path:line:col`), deduplicated, in order of appearance.
+    pub diagnostic_files: Vec<String>,
+}
+
+impl Findings {
+    /// Records what one line of output tells.
+    pub fn scan(&mut self, line: &str) {
+        if let Some(found) = TestCounts::from_line(line) {
+            self.counts.add(found);
+        }
+        let trimmed = line.trim();
+        if let Some(name) = trimmed
+            .strip_prefix("test ")
+            .and_then(|rest| rest.strip_suffix(" ... FAILED"))
+        {
+            self.failed_tests.push(name.to_string());
+        } else if let Some(rest) = trimmed
+            .strip_prefix("FAILED ")
+            .or_else(|| trimmed.strip_prefix("ERROR "))
+        {
+            let name = rest.split(" - ").next().unwrap_or(rest);
+            self.failed_tests.push(name.to_string());
+        } else if let Some(location) = trimmed.strip_prefix("--> ") {
+            let file = location.split(':').next().unwrap_or(location).to_string();
+            if !self.diagnostic_files.contains(&file) {
+                self.diagnostic_files.push(file);
+            }
+        }
+    }
+}
+
+/// Runs `command` with stdout and stderr echoed line by line and returns its exit status and
+/// what its output told (see [`Findings`]).
+pub fn run_scanning(command: &mut Command) -> Result<(ExitStatus, Findings)> {
     println!("xtask: $ {}", describe(command));
     let mut child = command
         .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
         .spawn()
         .with_context(|| format!("could not start `{}`", describe(command)))?;
     let stdout = child
         .stdout
         .take()
         .context("child stdout was not captured")?;
-    let mut counts = TestCounts::default();
-    let mut out = std::io::stdout().lock();
+    let stderr = child
+        .stderr
+        .take()
+        .context("child stderr was not captured")?;
+    let stderr_thread = std::thread::spawn(move || {
+        let mut findings = Findings::default();
+        let mut err = std::io::stderr();
+        for line in BufReader::new(stderr).lines().map_while(Result::ok) {
+            writeln!(err, "{line}").ok();
+            findings.scan(&line);
+        }
+        findings
+    });
+    let mut findings = Findings::default();
+    let mut out = std::io::stdout();
     for line in BufReader::new(stdout).lines() {
         let line = line.context("reading the child's output")?;
         writeln!(out, "{line}").ok();
-        if let Some(found) = TestCounts::from_line(&line) {
-            counts.add(found);
+        findings.scan(&line);
+    }
+    let from_stderr = stderr_thread.join().unwrap_or_default();
+    findings.counts.add(from_stderr.counts);
+    findings.failed_tests.extend(from_stderr.failed_tests);
+    for file in from_stderr.diagnostic_files {
+        if !findings.diagnostic_files.contains(&file) {
+            findings.diagnostic_files.push(file);
         }
     }
-    drop(out);
     let status = child.wait().context("waiting for the child")?;
-    Ok((status, counts))
+    Ok((status, findings))
 }
 
 #[cfg(test)]
@@ -142,6 +200,34 @@ mod tests {
                 failed: 2,
                 skipped: 2
             })
+        );
+    }
+
+    #[test]
+    fn finds_failed_tests_and_diagnostic_files() {
+        let mut findings = Findings::default();
+        for line in [
+            "test beam::tests::tip_deflection ... FAILED",
+            "test beam::tests::other ... ok",
+            "FAILED tests/fmpy/test_dist.py::test_archive_layout[SpinePlant] - AssertionError: x",
+            "ERROR tests/fmpy/test_x.py::test_y",
+            "   --> fmu-plant/src/dynamics.rs:326:22",
+            "   --> fmu-plant/src/dynamics.rs:400:1",
+            "  --> harness/src/fmi.rs:3:5",
+        ] {
+            findings.scan(line);
+        }
+        assert_eq!(
+            findings.failed_tests,
+            [
+                "beam::tests::tip_deflection",
+                "tests/fmpy/test_dist.py::test_archive_layout[SpinePlant]",
+                "tests/fmpy/test_x.py::test_y"
+            ]
+        );
+        assert_eq!(
+            findings.diagnostic_files,
+            ["fmu-plant/src/dynamics.rs", "harness/src/fmi.rs"]
         );
     }
 

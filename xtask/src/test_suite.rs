@@ -31,7 +31,13 @@ pub fn run() -> Result<()> {
     stages.push(timed("fmt", || {
         let mut fmt = workspace::cargo();
         fmt.args(["fmt", "--all", "--", "--check"]);
-        process::run(&mut fmt).map(|()| String::new())
+        if process::status(&mut fmt)?.success() {
+            return Ok(String::new());
+        }
+        bail!(
+            "not rustfmt-formatted: {}",
+            list_owned(&unformatted_files())
+        )
     }));
     stages.push(timed("clippy", || {
         let mut clippy = workspace::cargo();
@@ -43,7 +49,14 @@ pub fn run() -> Result<()> {
             "-D",
             "warnings",
         ]);
-        process::run(&mut clippy).map(|()| String::new())
+        let (status, findings) = process::run_scanning(&mut clippy)?;
+        if status.success() {
+            return Ok(String::new());
+        }
+        bail!(
+            "`cargo clippy` failed ({status}); diagnostics in: {}",
+            list_owned(&findings.diagnostic_files)
+        )
     }));
 
     let mut venv: Option<Venv> = None;
@@ -86,12 +99,16 @@ pub fn run() -> Result<()> {
             let mut test = workspace::cargo();
             test.args(["test", "--workspace"]);
             set_test_env(&mut test, venv);
-            let (status, found) = process::run_counting(&mut test)?;
-            counts.add(found);
+            let (status, found) = process::run_scanning(&mut test)?;
+            counts.add(found.counts);
             if !status.success() {
-                bail!("`cargo test --workspace` failed ({status})");
+                bail!(
+                    "`cargo test --workspace` failed ({status}); failed tests: {}; diagnostics in: {}",
+                    list_owned(&found.failed_tests),
+                    list_owned(&found.diagnostic_files)
+                );
             }
-            Ok(describe_counts(found))
+            Ok(describe_counts(found.counts))
         })),
         (reason, _) => stages.push(not_run("cargo test", reason)),
     }
@@ -107,12 +124,15 @@ pub fn run() -> Result<()> {
                 .current_dir(workspace::root())
                 .args(["-m", "pytest", "tests/fmpy", "-ra"]);
             set_test_env(&mut pytest, venv);
-            let (status, found) = process::run_counting(&mut pytest)?;
-            counts.add(found);
+            let (status, found) = process::run_scanning(&mut pytest)?;
+            counts.add(found.counts);
             match status.code() {
-                Some(0) => Ok(describe_counts(found)),
+                Some(0) => Ok(describe_counts(found.counts)),
                 Some(5) => bail!("pytest collected no tests (exit 5) although test files exist"),
-                _ => bail!("pytest failed ({status})"),
+                _ => bail!(
+                    "pytest failed ({status}); failed tests: {}",
+                    list_owned(&found.failed_tests)
+                ),
             }
         })),
         (reason, _) => stages.push(not_run("pytest", reason)),
@@ -183,6 +203,28 @@ fn count_test_files(dir: &Path) -> Result<usize> {
         }
     }
     Ok(n)
+}
+
+/// The files `cargo fmt --check` would change, relative to the repository root.
+fn unformatted_files() -> Vec<String> {
+    let output = workspace::cargo()
+        .args(["fmt", "--all", "--", "--check", "--files-with-diff"])
+        .output();
+    let Ok(output) = output else {
+        return Vec::new();
+    };
+    String::from_utf8_lossy(&output.stdout)
+        .lines()
+        .map(|line| workspace::display(Path::new(line.trim())))
+        .collect()
+}
+
+fn list_owned(items: &[String]) -> String {
+    if items.is_empty() {
+        "none found in the output".into()
+    } else {
+        items.join(", ")
+    }
 }
 
 fn list(ids: &[&str]) -> String {
