@@ -297,12 +297,10 @@ fn a_discard_stops_the_run_with_the_reason_and_incomplete_results() {
     assert_eq!(failure.reason, "cannot step past 0.35 s");
     assert!((failure.time - 0.3).abs() < 1e-12);
     assert_eq!(outcome.steps, 3);
+    // Shown rounded to 1e-9 s: 3 · 0.1 = 0.30000000000000004 reads 0.3.
     assert_eq!(
         failure.to_string(),
-        format!(
-            "source stopped the run at t = {} s with fmi2Discard: cannot step past 0.35 s",
-            failure.time
-        )
+        "source stopped the run at t = 0.3 s with fmi2Discard: cannot step past 0.35 s"
     );
     let written = csv.finish(outcome.is_complete()).unwrap();
     assert_eq!(written, incomplete_path(&target));

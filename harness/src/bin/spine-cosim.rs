@@ -22,6 +22,10 @@ enum Command {
     /// Static analyses of the plant for one load case: the static inverse (default) or the
     /// follower-load equilibrium; no FMU involved.
     Statics(cli::statics::StaticsArgs),
+    /// Fixed-step co-simulation of the spine system (plant + controller FMUs) or an SSP system.
+    Run(cli::run::RunArgs),
+    /// What an FMU declares, and whether its binary loads.
+    Info(cli::info::InfoArgs),
 }
 
 fn main() -> ExitCode {
@@ -32,6 +36,8 @@ fn main() -> ExitCode {
     let mut stdout = std::io::stdout().lock();
     let result = match parsed.command {
         Command::Statics(args) => cli::statics::run(&args, &mut stdout),
+        Command::Run(args) => cli::run::run(&args, &mut stdout),
+        Command::Info(args) => cli::info::run(&args, &mut stdout),
     };
     cli::finish(result)
 }

@@ -40,10 +40,12 @@ pub struct StepFailure {
 
 impl std::fmt::Display for StepFailure {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        // Communication points are n·h: shown rounded to 1e-9 s so that 350 · 0.001 reads 0.35.
+        let time = (self.time * 1e9).round() / 1e9;
         write!(
             f,
-            "{} stopped the run at t = {} s with {}: {}",
-            self.instance, self.time, self.status, self.reason
+            "{} stopped the run at t = {time} s with {}: {}",
+            self.instance, self.status, self.reason
         )
     }
 }

@@ -1,0 +1,246 @@
+//! The spine experiment with the real FMUs: `spine-cosim run --case N --json` against
+//! `spine-cosim statics --case N`, both algorithms, both controllers, and a third-party
+//! (pythonfmu) controller.
+//!
+//! The FMUs come from `$SPINE_DIST` (a folder with SpinePlant(.fmu), NeuroFuzzyController.fmu,
+//! PidController.fmu; an unpacked FMU folder is accepted too), else `<repo>/dist` (`cargo xtask
+//! dist`). Without them the tests print a skip notice and pass, unless `SPINE_REQUIRE_DIST=1`.
+//!
+//! All runs use 50 kg vertebrae (`plant.mass.vertebra=0.05` t): with the plant's default 1 kg the
+//! neuro-fuzzy loop goes unstable within 0.2-0.7 s at a 1 ms exchange under either algorithm
+//! (the plant discards the step), and the PID loop oscillates under Jacobi; 50 kg is the mass the
+//! controller's own closed-loop tests use (fmu-controller/tests/closed_loop.rs).
+
+mod support;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::Arc;
+
+use harness::fmi::NullSink;
+use harness::master::{Algorithm, Experiment, Simulation};
+use harness::results::{Table, spine_summary};
+use harness::ssp::{Endpoint, ParameterBinding, spine_system};
+use harness::summary::CaseSummary;
+
+const MASS: &str = "plant.mass.vertebra=0.05";
+/// Steady position error allowed at 20 s (issue 5), mm.
+const MAX_ERROR_MM: f64 = 0.05;
+/// Steady muscle forces must match the static inverse within this (issue 5), N.
+const FORCE_TOLERANCE_N: f64 = 2.0;
+/// A level co-activates when both of its muscles have an activation above this: 1e-3 of full
+/// activation is below 1 N of force (f_max = 800 N).
+const COACTIVATION: f64 = 1e-3;
+
+fn dist() -> Option<PathBuf> {
+    let dir = std::env::var_os("SPINE_DIST")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../dist"));
+    let plant = ["SpinePlant.fmu", "SpinePlant"]
+        .iter()
+        .map(|n| dir.join(n))
+        .find(|p| p.exists());
+    let ready = plant.is_some()
+        && dir.join("NeuroFuzzyController.fmu").exists()
+        && dir.join("PidController.fmu").exists();
+    if ready {
+        return Some(dir);
+    }
+    if std::env::var("SPINE_REQUIRE_DIST").as_deref() == Ok("1") {
+        panic!(
+            "SPINE_REQUIRE_DIST=1 but {} lacks the FMUs (run `cargo xtask dist`)",
+            dir.display()
+        );
+    }
+    eprintln!(
+        "SKIPPED: no SpinePlant, NeuroFuzzyController and PidController FMUs in {} (run `cargo xtask dist` or set SPINE_DIST)",
+        dir.display()
+    );
+    None
+}
+
+fn plant(dist: &Path) -> PathBuf {
+    let archive = dist.join("SpinePlant.fmu");
+    if archive.exists() {
+        archive
+    } else {
+        dist.join("SpinePlant")
+    }
+}
+
+fn spine_cosim(args: &[&str]) -> CaseSummary {
+    let output = Command::new(env!("CARGO_BIN_EXE_spine-cosim"))
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "spine-cosim {args:?} failed: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    serde_json::from_slice(&output.stdout).unwrap()
+}
+
+fn check_against_statics(label: &str, run: &CaseSummary, statics: &CaseSummary) {
+    let error = run.max_abs_error.unwrap();
+    assert!(error < MAX_ERROR_MM, "{label}: max |e| = {error} mm");
+    assert_eq!(run.time, Some(20.0), "{label}");
+    for (r, s) in run.muscles.iter().zip(&statics.muscles) {
+        assert_eq!(r.name, s.name);
+        assert!(
+            (r.force - s.force).abs() < FORCE_TOLERANCE_N,
+            "{label}: {} force {} N vs statics {} N",
+            r.name,
+            r.force,
+            s.force
+        );
+    }
+    for level in run.muscles.chunks(2) {
+        assert!(
+            level[0].activation.min(level[1].activation) <= COACTIVATION,
+            "{label}: {} and {} co-activate ({}, {})",
+            level[0].name,
+            level[1].name,
+            level[0].activation,
+            level[1].activation
+        );
+    }
+}
+
+#[test]
+fn both_controllers_reach_the_static_inverse_in_all_five_cases_with_both_algorithms() {
+    let Some(dist) = dist() else { return };
+    let plant = plant(&dist);
+    let plant = plant.to_str().unwrap();
+    let mut runs = Vec::new();
+    for case in 1..=5u8 {
+        for controller in ["NeuroFuzzyController", "PidController"] {
+            for algorithm in ["jacobi", "gauss-seidel"] {
+                runs.push((case, controller, algorithm));
+            }
+        }
+    }
+    // Two at a time (the machine has two cores); each run is its own process.
+    for pair in runs.chunks(2) {
+        let handles: Vec<_> = pair
+            .iter()
+            .map(|&(case, controller, algorithm)| {
+                let plant = plant.to_string();
+                let controller_path = dist.join(format!("{controller}.fmu"));
+                std::thread::spawn(move || {
+                    let case_text = case.to_string();
+                    let statics = spine_cosim(&["statics", "--case", &case_text, "--json"]);
+                    let run = spine_cosim(&[
+                        "run",
+                        "--case",
+                        &case_text,
+                        "--plant",
+                        &plant,
+                        "--controller",
+                        controller_path.to_str().unwrap(),
+                        "--algorithm",
+                        algorithm,
+                        "--set",
+                        MASS,
+                        "--json",
+                    ]);
+                    let label = format!("case {case}, {controller}, {algorithm}");
+                    check_against_statics(&label, &run, &statics);
+                    eprintln!(
+                        "{label}: max |e| = {:.4} mm, forces {:?} N",
+                        run.max_abs_error.unwrap(),
+                        run.muscles
+                            .iter()
+                            .map(|m| (m.force * 10.0).round() / 10.0)
+                            .collect::<Vec<_>>()
+                    );
+                })
+            })
+            .collect();
+        for handle in handles {
+            handle.join().unwrap();
+        }
+    }
+}
+
+#[test]
+fn a_pythonfmu_controller_holds_the_posture() {
+    let Some(dist) = dist() else { return };
+    let Some(venv) = support::python::venv() else {
+        return;
+    };
+    support::python::preload_libpython(&venv);
+    let out = tempfile::tempdir().unwrap();
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/python/py_pid.py");
+    let controller = support::python::build_pythonfmu(&venv, &script, out.path(), "PyPid");
+    let (instance, value) = MASS.split_once('=').unwrap();
+    let parameters = vec![ParameterBinding {
+        target: Endpoint::parse(instance).unwrap(),
+        value: value.into(),
+    }];
+    let system = spine_system(&plant(&dist), &controller, parameters);
+    let experiment = Experiment {
+        start: 0.0,
+        stop: 20.0,
+        step: 0.001,
+        algorithm: Algorithm::Jacobi,
+        record_every: 100,
+        tolerance: None,
+    };
+    let mut simulation = Simulation::new(&system, experiment, Arc::new(NullSink)).unwrap();
+    assert_eq!(
+        simulation.connections().len(),
+        20,
+        "z, z_dot and ten activations by name"
+    );
+    let mut table = Table::default();
+    let outcome = simulation.run(&mut table, &mut |_| {}).unwrap();
+    assert!(outcome.is_complete(), "{:?}", outcome.failure);
+    let summary = spine_summary(1, &table, [10.0, 6.2, 3.0, 1.7, 0.4]).unwrap();
+    let statics = spine_cosim(&["statics", "--case", "1", "--json"]);
+    check_against_statics("case 1, pythonfmu PyPid, jacobi", &summary, &statics);
+}
+
+#[test]
+fn the_shipped_ssp_system_runs_like_the_built_in_spine_system() {
+    let Some(dist) = dist() else { return };
+    let archive = dist.join("SpinePlant.fmu");
+    if !archive.exists() {
+        eprintln!(
+            "SKIPPED: packing the SSP needs {} as an archive",
+            archive.display()
+        );
+        return;
+    }
+    let ssd =
+        std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("../systems/spine.ssd")).unwrap();
+    let plant = std::fs::read(&archive).unwrap();
+    let controller = std::fs::read(dist.join("NeuroFuzzyController.fmu")).unwrap();
+    let ssp = support::scratch_path("spine.ssp");
+    support::write_zip(
+        &ssp,
+        &[
+            ("SystemStructure.ssd", &ssd),
+            ("resources/SpinePlant.fmu", &plant),
+            ("resources/NeuroFuzzyController.fmu", &controller),
+        ],
+    );
+    let common = ["--case", "2", "--stop", "2", "--set", MASS, "--json"];
+    let from_ssp =
+        spine_cosim(&[&["run", "--system", ssp.to_str().unwrap()][..], &common[..]].concat());
+    let built_in = spine_cosim(
+        &[
+            &[
+                "run",
+                "--plant",
+                archive.to_str().unwrap(),
+                "--dist",
+                dist.to_str().unwrap(),
+            ][..],
+            &common[..],
+        ]
+        .concat(),
+    );
+    // Same FMUs, the same 20 connections, the same Jacobi algorithm: identical numbers.
+    assert_eq!(from_ssp, built_in);
+}
