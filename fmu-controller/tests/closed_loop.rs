@@ -1,5 +1,6 @@
 //! Both controller cores hold all five load cases of Table 1 in a closed loop with the plant core
-//! (1 ms communication step, 20 s): max |e| < 0.05 mm at 20 s and over the last second (issue 4).
+//! (1 ms communication step, 20 s): max |e| < 0.05 mm over the last second (issue 4), and the steady
+//! muscle forces are the plant's static inverse.
 
 #[path = "support/closed_loop.rs"]
 mod support;
@@ -18,9 +19,13 @@ const T_END_S: f64 = 20.0;
 /// 2 /s. See README.md.
 const NEURO_FUZZY_VERTEBRA_MASS_T: f64 = 5e-2;
 
+/// Runs all five cases; each must settle (last second within [`SETTLE_BAND_MM`]) and end with muscle
+/// forces within `force_tolerance_n` (N) of the plant's static inverse (the model spec: the control-based
+/// steady state must equal it, whatever the tuning).
 fn check_all_cases(
     make: &dyn Fn() -> Box<dyn fmu_controller::Controller>,
     plant: &dyn Fn(u8) -> PlantParams,
+    force_tolerance_n: f64,
     name: &str,
 ) {
     let mut report = String::new();
@@ -43,6 +48,12 @@ fn check_all_cases(
             r.settle_time_s,
             r.failure
         );
+        let plant = fmu_plant::Plant::new(plant(case)).unwrap();
+        let inverse = fmu_plant::statics::static_inverse(&plant).expect("static inverse");
+        let force_gap = (0..10)
+            .map(|m| (r.forces_n[m] - inverse.muscle_force_n[m]).abs())
+            .fold(0.0, f64::max);
+        report += &format!("  max |F - F_static_inverse| = {force_gap:.3e} N\n");
         let steady: Vec<String> = (0..10)
             .map(|m| {
                 format!(
@@ -54,6 +65,7 @@ fn check_all_cases(
             })
             .collect();
         report += &format!("  steady: {}\n", steady.join(", "));
+        ok &= force_gap <= force_tolerance_n;
         ok &= r.failure.is_none() && r.last_second_max_error_mm < SETTLE_BAND_MM;
     }
     eprint!("{report}");
@@ -72,6 +84,9 @@ fn neuro_fuzzy_controller_holds_all_five_cases() {
                 .max(PlantParams::default().vertebra_mass_t),
             ..PlantParams::case(case).unwrap()
         },
+        // Measured gap ≤ 0.71 N: the residual |e| ≤ 2.5e-3 mm at 20 s (shear is ~1 kN per mm of error)
+        // and a slowly unlearning co-activation of about 1 N at L3 in cases 3-5.
+        2.0,
         "neuro-fuzzy",
     );
 }
@@ -82,6 +97,8 @@ fn pid_controller_holds_all_five_cases() {
     check_all_cases(
         &|| Box::new(PidController::new(PidParams::default()).unwrap()),
         &|case| PlantParams::case(case).unwrap(),
+        // Measured gap ≤ 1e-6 N: the PID's integrators leave |e| ~ 1e-9 mm.
+        1e-4,
         "PID",
     );
 }
