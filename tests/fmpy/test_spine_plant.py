@@ -117,3 +117,25 @@ def test_serialized_state_continues_bit_identically_in_another_process(spine_pla
     run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120)
     assert run.returncode == 0, run.stderr
     assert json.loads(run.stdout.strip().splitlines()[-1]) == expected
+
+
+def test_libcosimpy_loads_and_steps_the_fmu(spine_plant_fmu):
+    # libcosim parses with the FMI Library, stricter than fmpy; its times are integer nanoseconds.
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    execution = CosimExecution.from_step_size(step_size=10_000_000)  # 10 ms in ns
+    index = execution.add_local_slave(
+        CosimLocalSlave(fmu_path=str(spine_plant_fmu), instance_name="plant")
+    )
+    assert index >= 0, "libcosim refused SpinePlant.fmu"
+    observer = CosimObserver.create_last_value()
+    assert execution.add_observer(observer)
+    refs = {v.name.decode(): v.reference for v in execution.slave_variables(index)}
+    assert "node.L1.z" in refs and "muscle.L5_right.activation" in refs
+    assert execution.real_initial_value(index, refs["load.L1.P"], 20.0)  # below buckling
+    assert execution.simulate_until(target_time=500_000_000)  # 0.5 s in ns
+    [z] = observer.last_real_values(index, [refs["node.L1.z"]])
+    # Under 20 N the top vertebra moves a little from its Table 2 position Z = 10 mm.
+    assert 9.0 < z < 13.0, z
