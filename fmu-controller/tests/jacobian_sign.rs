@@ -13,7 +13,7 @@ fn each_muscle_moves_its_node_toward_the_sign_the_controller_assumes() {
             ..PlantParams::case(case).unwrap()
         })
         .unwrap();
-        for muscle in 0..10 {
+        for (muscle, name) in MUSCLE_NAMES.iter().enumerate() {
             let mut state = plant.initial_state();
             let mut inputs = PlantInputs {
                 activation: [0.0; 10],
@@ -31,7 +31,7 @@ fn each_muscle_moves_its_node_toward_the_sign_the_controller_assumes() {
             assert!(
                 dz * j > 1e-6,
                 "case {case}, {}: dZ = {dz} mm, controller assumes j = {j}",
-                MUSCLE_NAMES[muscle]
+                name
             );
         }
     }
