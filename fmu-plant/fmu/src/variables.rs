@@ -273,6 +273,15 @@ fn parameters() -> Vec<V> {
         None,
         |p| p.newton_tolerance_n
     ));
+    v.push(param!(
+        "integrator.newton_increment_tolerance",
+        "Second Newton criterion: a correction with infinity norm below this (mm, rad), from a residual \
+         within 100 x newton_tolerance, ends the iteration (> 0; default 1e-10 mm)",
+        units::MM,
+        Some(0.0),
+        None,
+        |p| p.newton_increment_tolerance_mm
+    ));
     v.push(integer_count(
         "integrator.max_newton_iterations",
         "Newton iterations per sub-step before it is halved (1..1000; default 30)",

@@ -55,3 +55,91 @@ fn description_has_the_architecture_names_and_rules() {
     assert!(xml.contains(&format!("guid=\"{}\"", d.guid())));
     assert!(xml.contains("<Unit name=\"N.mm\">"));
 }
+
+/// Every scalar leaf of `PlantParams` as (path, value) from its JSON form.
+fn leaves(value: &serde_json::Value, path: String, out: &mut Vec<(String, serde_json::Value)>) {
+    match value {
+        serde_json::Value::Object(map) => {
+            for (k, v) in map {
+                leaves(v, format!("{path}.{k}"), out);
+            }
+        }
+        serde_json::Value::Array(items) => {
+            for (i, v) in items.iter().enumerate() {
+                leaves(v, format!("{path}[{i}]"), out);
+            }
+        }
+        leaf => out.push((path, leaf.clone())),
+    }
+}
+
+fn param_leaves(m: &SpinePlant) -> Vec<(String, serde_json::Value)> {
+    let mut out = Vec::new();
+    leaves(
+        &serde_json::to_value(m.params()).unwrap(),
+        String::new(),
+        &mut out,
+    );
+    out
+}
+
+#[test]
+fn every_plant_parameter_field_is_exactly_one_fmi_parameter() {
+    use fmi_export::Model;
+    use fmi_export::variables::Kind;
+    let d = Described::<SpinePlant>::try_new().unwrap();
+    let base = param_leaves(&SpinePlant::new());
+    let mut covered = std::collections::BTreeSet::new();
+    for v in d
+        .variables
+        .iter()
+        .filter(|v| v.causality == fmi_export::Causality::Parameter)
+    {
+        let mut m = SpinePlant::new();
+        match &v.kind {
+            Kind::Real {
+                get,
+                set: Some(set),
+                ..
+            } => {
+                let x = get(&m) * 1.5 + 0.25;
+                set(&mut m, x).unwrap()
+            }
+            Kind::Integer {
+                get,
+                set: Some(set),
+                ..
+            } => {
+                let k = get(&m) + 1;
+                set(&mut m, k).unwrap()
+            }
+            Kind::Boolean {
+                get,
+                set: Some(set),
+            } => {
+                let b = !get(&m);
+                set(&mut m, b).unwrap()
+            }
+            _ => panic!("parameter {} has no setter", v.name),
+        }
+        let changed: Vec<String> = base
+            .iter()
+            .zip(param_leaves(&m))
+            .filter(|(a, b)| a.1 != b.1)
+            .map(|(a, _)| a.0.clone())
+            .collect();
+        assert_eq!(changed.len(), 1, "{} changes {changed:?}", v.name);
+        assert!(
+            covered.insert(changed[0].clone()),
+            "{} maps to {} again",
+            v.name,
+            changed[0]
+        );
+    }
+    let all: std::collections::BTreeSet<String> = base.into_iter().map(|(p, _)| p).collect();
+    let missing: Vec<&String> = all.difference(&covered).collect();
+    assert!(
+        missing.is_empty(),
+        "PlantParams fields without an FMI parameter: {missing:?}"
+    );
+}
