@@ -160,3 +160,26 @@ def test_a_tunable_target_moves_the_set_point(controller_fmu):
         s.close()
     finally:
         shutil.rmtree(unzipped, ignore_errors=True)
+
+
+def test_libcosim_loads_and_steps_both_controllers(neuro_fuzzy_controller_fmu, pid_controller_fmu):
+    # libcosim's FMI Library parser is stricter than fmpy's; its step size is integer nanoseconds.
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    execution = CosimExecution.from_step_size(step_size=1_000_000)
+    indices = {}
+    for path in (neuro_fuzzy_controller_fmu, pid_controller_fmu):
+        slave = CosimLocalSlave(fmu_path=str(path), instance_name=path.stem)
+        indices[path.stem] = execution.add_local_slave(local_slave=slave)
+        assert indices[path.stem] >= 0, f"libcosim rejected {path.name}"
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer=observer)
+    assert execution.step(step_count=100)
+    for name, index in indices.items():
+        refs = [v.reference for v in execution.slave_variables(slave_index=index)
+                if v.name.decode().endswith(".activation")]
+        assert len(refs) == 10, name
+        # inputs at their start values (Table 2, at rest): every activation stays 0
+        assert observer.last_real_values(slave_index=index, variable_references=refs) == [0.0] * 10
