@@ -30,7 +30,7 @@ pub const DEFAULT_KP_PER_MM: [f64; 5] = [0.5, 0.5, 0.5, 0.5, 0.5];
 /// Default Ki (1/(mm·s)) of L1..L5.
 pub const DEFAULT_KI_PER_MM_S: [f64; 5] = [2.0, 2.0, 2.0, 2.0, 2.0];
 /// Default Kd (s/mm) of L1..L5.
-pub const DEFAULT_KD_S_PER_MM: [f64; 5] = [0.002, 0.002, 0.002, 0.002, 0.002];
+pub const DEFAULT_KD_S_PER_MM: [f64; 5] = [0.001, 0.001, 0.001, 0.001, 0.001];
 
 impl Default for PidParams {
     fn default() -> Self {

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PidController" guid="{d6e6e998-d2f6-59de-8215-721de0d4012d}" description="One PID loop per lumbar level driving the left or the right muscle (never both), a conventional alternative to the NeuroFuzzyController on the same ports" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PidController" guid="{46a02e68-981d-5229-b52c-a8551ba045f6}" description="One PID loop per lumbar level driving the left or the right muscle (never both), a conventional alternative to the NeuroFuzzyController on the same ports" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PidController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -96,23 +96,23 @@
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="pid.L1.kd" valueReference="15" description="derivative gain Kd of the level&apos;s PID loop, activation per mm/s of error rate [0, 10000] s/mm" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s/mm" min="0.0" max="10000.0" start="0.002"/>
+      <Real unit="s/mm" min="0.0" max="10000.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="pid.L2.kd" valueReference="16" description="derivative gain Kd of the level&apos;s PID loop, activation per mm/s of error rate [0, 10000] s/mm" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s/mm" min="0.0" max="10000.0" start="0.002"/>
+      <Real unit="s/mm" min="0.0" max="10000.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="pid.L3.kd" valueReference="17" description="derivative gain Kd of the level&apos;s PID loop, activation per mm/s of error rate [0, 10000] s/mm" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s/mm" min="0.0" max="10000.0" start="0.002"/>
+      <Real unit="s/mm" min="0.0" max="10000.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="pid.L4.kd" valueReference="18" description="derivative gain Kd of the level&apos;s PID loop, activation per mm/s of error rate [0, 10000] s/mm" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s/mm" min="0.0" max="10000.0" start="0.002"/>
+      <Real unit="s/mm" min="0.0" max="10000.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="pid.L5.kd" valueReference="19" description="derivative gain Kd of the level&apos;s PID loop, activation per mm/s of error rate [0, 10000] s/mm" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="s/mm" min="0.0" max="10000.0" start="0.002"/>
+      <Real unit="s/mm" min="0.0" max="10000.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="node.L1.z" valueReference="20" description="lateral coordinate Z of node L1 (+ = right), from the plant" causality="input" variability="continuous">
