@@ -46,6 +46,22 @@ impl GeneralisedAlpha {
     }
 }
 
+/// Where the integrator's iteration matrix was last built: the α-point displacement and velocity,
+/// the activations and the sub-step. Keeping this in the state (rather than only the matrix in
+/// the plant's scratch storage) makes `advance` a pure function of (state, inputs, h): a restored
+/// state rebuilds exactly the same matrix, so reruns are bit-identical.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct NewtonMatrixKey {
+    /// α-point displacement (mm, rad), n_dofs entries.
+    pub displacement: Vec<f64>,
+    /// α-point velocity (mm/s, rad/s), n_dofs entries.
+    pub velocity: Vec<f64>,
+    /// Clamped activations.
+    pub activation: [f64; N_MUSCLES],
+    /// Sub-step size (s).
+    pub step_s: f64,
+}
+
 /// The complete simulation state: a plain value that can be cloned, compared and serialised
 /// (the FMU saves and restores it).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -60,6 +76,9 @@ pub struct PlantState {
     pub acceleration: Vec<f64>,
     /// Whether the clamping of each muscle's activation to [0, 1] has been reported already.
     pub clamp_reported: [bool; N_MUSCLES],
+    /// Where the modified-Newton iteration matrix was built (`None` = build at the next step).
+    #[serde(default)]
+    pub newton_matrix: Option<NewtonMatrixKey>,
 }
 
 /// Inputs held constant over one `advance` call.
@@ -101,8 +120,12 @@ pub(crate) struct Workspace {
     r: Vec<f64>,
     cv: Vec<f64>,
     jac: BandMatrix,
-    /// Sub-step size the held factorisation was built for (0 = none).
-    jac_h: f64,
+    /// Whether `jac` holds a factorisation built at `key_*`.
+    key_valid: bool,
+    key_u: Vec<f64>,
+    key_v: Vec<f64>,
+    key_act: [f64; N_MUSCLES],
+    key_h: f64,
 }
 
 impl Workspace {
@@ -119,8 +142,29 @@ impl Workspace {
             r: vec![0.0; n],
             cv: vec![0.0; n],
             jac: BandMatrix::new(n, HALF_BANDWIDTH, HALF_BANDWIDTH),
-            jac_h: 0.0,
+            key_valid: false,
+            key_u: vec![0.0; n],
+            key_v: vec![0.0; n],
+            key_act: [0.0; N_MUSCLES],
+            key_h: 0.0,
         }
+    }
+
+    /// Whether the held matrix was built at `key` (bitwise).
+    fn matches(&self, key: &NewtonMatrixKey) -> bool {
+        let same = |a: &[f64], b: &[f64]| {
+            a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+        };
+        self.key_valid
+            && self.key_h.to_bits() == key.step_s.to_bits()
+            && same(&self.key_act, &key.activation)
+            && same(&self.key_u, &key.displacement)
+            && same(&self.key_v, &key.velocity)
+    }
+
+    /// Whether the held matrix is usable for a sub-step of size h.
+    fn usable_for(&self, h: f64) -> bool {
+        self.key_valid && self.key_h == h
     }
 }
 
@@ -144,6 +188,7 @@ impl Plant {
             velocity: vec![0.0; n],
             acceleration: vec![0.0; n],
             clamp_reported: [false; N_MUSCLES],
+            newton_matrix: None,
         }
     }
 
@@ -257,6 +302,19 @@ impl Plant {
         ws.un.copy_from_slice(&state.displacement);
         ws.vn.copy_from_slice(&state.velocity);
         ws.an.copy_from_slice(&state.acceleration);
+        match &state.newton_matrix {
+            Some(key)
+                if key.displacement.len() == self.n_dofs()
+                    && key.velocity.len() == self.n_dofs()
+                    && key.step_s > 0.0 =>
+            {
+                if !ws.matches(key) {
+                    self.rebuild_matrix(ws, key);
+                    report.tangent_updates += 1;
+                }
+            }
+            _ => ws.key_valid = false,
+        }
         let p = &self.params;
         let n_sub = (h_s / p.max_substep_s - 1e-9).ceil().max(1.0);
         let dt_nom = h_s / n_sub;
@@ -284,7 +342,6 @@ impl Plant {
                     }
                 }
                 Err(StepFailure::Unstable { level, deflection }) => {
-                    ws.jac_h = 0.0;
                     return Err(PlantError::Unstable {
                         time_s: t + dt_try,
                         node: NODE_NAMES[level].to_string(),
@@ -292,7 +349,6 @@ impl Plant {
                     });
                 }
                 Err(StepFailure::Newton { residual }) => {
-                    ws.jac_h = 0.0;
                     let half = 0.5 * dt_try;
                     if half < p.min_substep_s {
                         return Err(PlantError::NewtonFailed {
@@ -311,6 +367,29 @@ impl Plant {
         state.time_s = t_end;
         for m in 0..N_MUSCLES {
             state.clamp_reported[m] |= clamped[m];
+        }
+        if ws.key_valid {
+            match &mut state.newton_matrix {
+                Some(k)
+                    if k.displacement.len() == ws.key_u.len()
+                        && k.velocity.len() == ws.key_v.len() =>
+                {
+                    k.displacement.copy_from_slice(&ws.key_u);
+                    k.velocity.copy_from_slice(&ws.key_v);
+                    k.activation = ws.key_act;
+                    k.step_s = ws.key_h;
+                }
+                slot => {
+                    *slot = Some(NewtonMatrixKey {
+                        displacement: ws.key_u.clone(),
+                        velocity: ws.key_v.clone(),
+                        activation: ws.key_act,
+                        step_s: ws.key_h,
+                    })
+                }
+            }
+        } else {
+            state.newton_matrix = None;
         }
         Ok(report)
     }
@@ -352,7 +431,7 @@ impl Plant {
         for it in 0..=p.max_newton_iterations {
             // Kinematics of the iterate and α-point quantities.
             Self::kinematics(ws, h, af, g, b);
-            let refresh = ws.jac_h != h || stale_iters >= 6;
+            let refresh = !ws.usable_for(h) || stale_iters >= 6;
             self.residual(ws, act, extra, t_alpha, refresh, h);
             report.residual_evaluations += 1;
             report.tangent_updates += refresh as usize;
@@ -384,7 +463,7 @@ impl Plant {
             } else {
                 stale_iters = 0;
             }
-            if ws.jac_h != h {
+            if !ws.usable_for(h) {
                 return Err(StepFailure::Newton { residual: norm });
             }
             prev_norm = norm;
@@ -405,6 +484,14 @@ impl Plant {
         })
     }
 
+    /// Rebuilds the iteration matrix at a stored key (the residual computed on the way is
+    /// discarded). Same arithmetic as when the key was made, so the same matrix, bit for bit.
+    fn rebuild_matrix(&self, ws: &mut Workspace, key: &NewtonMatrixKey) {
+        ws.ua.copy_from_slice(&key.displacement);
+        ws.va.copy_from_slice(&key.velocity);
+        self.residual(ws, &key.activation, &[0.0; N_LEVELS], 0.0, true, key.step_s);
+    }
+
     /// Newmark kinematics of the iterate ws.u: a, v and the α-point values ua, va.
     #[inline]
     fn kinematics(ws: &mut Workspace, h: f64, af: f64, g: f64, b: f64) {
@@ -418,8 +505,8 @@ impl Plant {
     }
 
     /// Dynamic residual R = f_net(uα, vα) - C0 vα - M aα into ws.r; with `tangent`, also the
-    /// factorised iteration matrix -∂R/∂u_{n+1} into ws.jac (ws.jac_h = h on success, 0 if
-    /// singular).
+    /// factorised iteration matrix -∂R/∂u_{n+1} into ws.jac, built at (ws.ua, ws.va, act, h),
+    /// which become the key (invalid if the matrix is singular).
     fn residual(
         &self,
         ws: &mut Workspace,
@@ -458,7 +545,11 @@ impl Plant {
             for i in 0..n {
                 ws.jac.add(i, i, mc * self.mass[i]);
             }
-            ws.jac_h = if ws.jac.factor() { h } else { 0.0 };
+            ws.key_valid = ws.jac.factor();
+            ws.key_u.copy_from_slice(&ws.ua);
+            ws.key_v.copy_from_slice(&ws.va);
+            ws.key_act = *act;
+            ws.key_h = h;
         } else {
             self.assemble::<BandMatrix>(&ws.ua, Some(&ws.va), act, t_alpha, extra, &mut ws.r, None);
         }

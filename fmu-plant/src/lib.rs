@@ -22,7 +22,7 @@ pub mod params;
 pub mod plant;
 pub mod statics;
 
-pub use dynamics::{GeneralisedAlpha, PlantInputs, PlantState, StepReport};
+pub use dynamics::{GeneralisedAlpha, NewtonMatrixKey, PlantInputs, PlantState, StepReport};
 pub use error::PlantError;
 pub use outputs::{MuscleOutput, NodeOutput, PlantOutputs, SegmentOutput};
 pub use params::{BeamTheory, PlantParams};

@@ -54,15 +54,27 @@ pub struct PlantParams {
     /// bone average); the whole column weighs about 0.26 kg, so the vertebra masses dominate.
     pub density_t_per_mm3: f64,
     /// Lumped mass at each vertebra node L1..L5 (t). Default 1e-3 t = 1 kg: a vertebra with its
-    /// disc and attached soft tissue. The paper is quasi-static; this mass only sets how fast the
+    /// disc and attached soft tissue. The paper is quasi-static; the masses only set how fast the
     /// unstable open-loop column falls (heavier = slower, easier for a slow adaptive controller).
     pub vertebra_mass_t: f64,
+    /// Whether each vertebra node also carries the mass whose weight is its load, |P_i| / g
+    /// (g = 9806.65 mm/s²; translations, and m r² on the rotation), i.e. the upper-body mass the
+    /// paper represents by forces only. Default true: it is the physically consistent inertia of
+    /// the gravity loads (case 1: 64.7 kg at L1; cases 3-5: 11.2 kg at each level), and it slows
+    /// the open-loop fall enough for the slow adaptive controller at a 1 ms exchange (with 1 kg
+    /// nodes alone the neuro-fuzzy loop is sampled-data unstable, controller helper's
+    /// measurement). Extra (perturbation) loads add no mass.
+    pub carried_mass_from_loads: bool,
     /// Radius of gyration of the vertebra mass about its node (mm), for the rotary inertia
     /// m·r² of each vertebra node. Default 35/√6 ≈ 14.3 mm (a 35 mm square block).
     pub vertebra_radius_of_gyration_mm: f64,
-    /// Mass-proportional Rayleigh damping α (1/s): C = α M + β K0. Default 200/s, as in the
-    /// model spec's converging prototype: it stands for the damping of the surrounding tissue,
-    /// which the quasi-static paper does not model, and makes the open-loop fall overdamped.
+    /// Mass-proportional Rayleigh damping α (1/s): C = α M + β K0 (M includes the carried mass).
+    /// Default 50/s: it stands for the damping of the surrounding tissue, which the
+    /// quasi-static paper does not model. With the carried mass it makes the loop workable for
+    /// the slow adaptive controller at a 1 ms exchange (measured: the neuro-fuzzy and PID
+    /// controllers hold all five cases), while the uncontrolled column still falls past the
+    /// instability bound within 1.3 s in every case (200/s, the model spec's prototype value,
+    /// would slow that fall to 3.5-4.7 s).
     pub rayleigh_alpha_per_s: f64,
     /// Stiffness-proportional Rayleigh damping β (s), with K0 the linear stiffness in the
     /// reference shape. Default 0 (high frequencies are damped by the integrator instead).
@@ -108,8 +120,9 @@ impl Default for PlantParams {
             passive_force: false,
             density_t_per_mm3: 1.1e-9,
             vertebra_mass_t: 1e-3,
+            carried_mass_from_loads: true,
             vertebra_radius_of_gyration_mm: 35.0 / 6f64.sqrt(),
-            rayleigh_alpha_per_s: 200.0,
+            rayleigh_alpha_per_s: 50.0,
             rayleigh_beta_s: 0.0,
             rho_infinity: 0.8,
             max_substep_s: 1e-3,

@@ -14,6 +14,9 @@ use crate::muscle::Muscle;
 use crate::names::{N_LEVELS, N_MUSCLES, muscle_level, muscle_side};
 use crate::params::PlantParams;
 
+/// Standard gravity (mm/s²), to turn a load P (N) into the mass P/g it is the weight of (t).
+pub const STANDARD_GRAVITY_MM_PER_S2: f64 = 9806.65;
+
 /// Half-bandwidth of every tangent of the column (3 dofs per node, 2-node elements).
 pub const HALF_BANDWIDTH: usize = 5;
 
@@ -124,7 +127,8 @@ impl Plant {
             }
         }
         // Lumped mass: half of each element's ρAL to each end node (translations), ρIL/2 rotary
-        // inertia (the section's own), plus the vertebra masses m and m r² at the vertebra nodes.
+        // inertia (the section's own), plus the vertebra masses m and m r² at the vertebra nodes,
+        // m = vertebra mass (+ P_i/g with `carried_mass_from_loads`).
         let mut mass = vec![0.0; n];
         let rho = params.density_t_per_mm3;
         for (e, el) in elements.iter().enumerate() {
@@ -139,10 +143,14 @@ impl Plant {
             }
         }
         let r2 = params.vertebra_radius_of_gyration_mm.powi(2);
-        for &b in &vertebra_dof {
-            mass[b] += params.vertebra_mass_t;
-            mass[b + 1] += params.vertebra_mass_t;
-            mass[b + 2] += params.vertebra_mass_t * r2;
+        for (level, &b) in vertebra_dof.iter().enumerate() {
+            let mut m = params.vertebra_mass_t;
+            if params.carried_mass_from_loads {
+                m += params.loads_n[level].abs() / STANDARD_GRAVITY_MM_PER_S2;
+            }
+            mass[b] += m;
+            mass[b + 1] += m;
+            mass[b + 2] += m * r2;
         }
         let damping_is_diagonal = params.rayleigh_beta_s == 0.0;
         let mut plant = Plant {

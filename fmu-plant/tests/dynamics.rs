@@ -190,9 +190,9 @@ fn a_small_load_settles_at_the_static_equilibrium() {
         .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
     let vmax = state.velocity.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     eprintln!("after 8 s: |u - u_static| = {diff:e} mm, max |v| = {vmax:e}");
-    // Overdamped decay of the slowest mode, time constant ≈ 0.65 s (measured: ~2 mm of
-    // deflection down to ~5e-7 mm after 8 s). 1e-5 mm and 1e-4 mm/s are an order of magnitude
-    // above what remains of the transient, and far below any dynamic or solver error.
+    // Damped decay of the transient (measured with the defaults: ~2 mm of deflection down to
+    // ~1e-10 mm after 8 s; 5e-7 mm with 200/s damping). 1e-5 mm and 1e-4 mm/s are well above
+    // what remains of the transient and far below any modelling error.
     assert!(diff < 1e-5, "not at the static solution: {diff}");
     assert!(vmax < 1e-4, "not at rest: {vmax}");
 }
@@ -312,8 +312,9 @@ fn bad_step_sizes_loads_and_states_are_rejected_without_panic() {
 }
 
 #[test]
-fn state_round_trips_through_json_and_resumes() {
-    let plant = Plant::new(PlantParams::case(2).unwrap()).unwrap();
+fn state_round_trips_through_json_and_resumes_bit_identically() {
+    let params = PlantParams::case(2).unwrap();
+    let plant = Plant::new(params.clone()).unwrap();
     let inputs = PlantInputs {
         activation: [0.05, 0.0, 0.0, 0.02, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
         extra_load_n: [0.0; 5],
@@ -325,15 +326,31 @@ fn state_round_trips_through_json_and_resumes() {
     let text = serde_json::to_string(&state).unwrap();
     let mut restored: fmu_plant::PlantState = serde_json::from_str(&text).unwrap();
     assert_eq!(restored, state);
+    // Continue the original on the same plant, the restored copy on a fresh plant (fresh
+    // scratch storage): advance is a pure function of (state, inputs, h).
+    let fresh = Plant::new(params).unwrap();
     let mut a = state.clone();
-    for _ in 0..50 {
-        plant.advance(&mut a, &inputs, 1e-3).unwrap();
-        plant.advance(&mut restored, &inputs, 1e-3).unwrap();
+    for k in 0..50 {
+        let mut inp = inputs;
+        inp.activation[0] += 1e-4 * k as f64;
+        plant.advance(&mut a, &inp, 1e-3).unwrap();
+        fresh.advance(&mut restored, &inp, 1e-3).unwrap();
     }
-    let d = a
-        .displacement
-        .iter()
-        .zip(&restored.displacement)
-        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
-    assert!(d < 1e-8, "{d}");
+    let bits = |s: &fmu_plant::PlantState| -> Vec<u64> {
+        s.displacement
+            .iter()
+            .chain(&s.velocity)
+            .chain(&s.acceleration)
+            .map(|x| x.to_bits())
+            .collect()
+    };
+    assert_eq!(bits(&a), bits(&restored));
+    // A rolled-back step redone on the same plant is bit-identical too.
+    let saved = a.clone();
+    let mut first = a.clone();
+    plant.advance(&mut first, &inputs, 1e-3).unwrap();
+    plant.advance(&mut a, &inputs, 2e-3).unwrap(); // different step: other matrix in scratch
+    let mut again = saved;
+    plant.advance(&mut again, &inputs, 1e-3).unwrap();
+    assert_eq!(bits(&first), bits(&again));
 }

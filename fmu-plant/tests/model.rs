@@ -395,6 +395,7 @@ fn segment_loads_follow_the_convention() {
             velocity: vec![0.0; u.len()],
             acceleration: vec![0.0; u.len()],
             clamp_reported: [false; 10],
+            newton_matrix: None,
         };
         let inputs = PlantInputs {
             activation: act,
