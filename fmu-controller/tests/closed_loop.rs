@@ -102,3 +102,40 @@ fn pid_controller_holds_all_five_cases() {
         "PID",
     );
 }
+
+#[test]
+fn neuro_fuzzy_controller_rejects_the_paper_s_perturbation() {
+    // Paper Fig. 7: +100 N at L1 for 0.5 s on top of case 1, here from t = 10 s (settled since ~2 s).
+    let mut controller = NeuroFuzzyController::new(NeuroFuzzyParams::default()).unwrap();
+    let params = PlantParams {
+        vertebra_mass_t: NEURO_FUZZY_VERTEBRA_MASS_T.max(PlantParams::default().vertebra_mass_t),
+        ..PlantParams::case(1).unwrap()
+    };
+    let extra = |t: f64| {
+        if (10.0..10.5).contains(&t) {
+            [100.0, 0.0, 0.0, 0.0, 0.0]
+        } else {
+            [0.0; 5]
+        }
+    };
+    let r = support::run_perturbed(
+        params,
+        &mut controller,
+        TABLE2_TARGET_Z_MM,
+        H_S,
+        T_END_S,
+        &extra,
+    );
+    eprintln!(
+        "perturbed case 1: peak {:.3} mm, last 1 s {:.2e} mm, failure {:?}",
+        r.peak_error_mm, r.last_second_max_error_mm, r.failure
+    );
+    assert!(r.failure.is_none(), "{:?}", r.failure);
+    // measured peak over the run 0.102 mm (0.086 mm without the perturbation, from the load ramp)
+    assert!(r.peak_error_mm < 0.2, "peak |e| {} mm", r.peak_error_mm);
+    assert!(
+        r.last_second_max_error_mm < SETTLE_BAND_MM,
+        "last second {} mm",
+        r.last_second_max_error_mm
+    );
+}
