@@ -189,7 +189,7 @@ impl NeuroFuzzyController {
         )
     }
 
-    /// Normalised firing strengths φ of muscle `muscle`'s network for measurement `m`.
+    /// Normalised firing strengths φ of muscle `muscle`'s (< 10) network for measurement `m`.
     pub fn firing_strengths(&self, m: &Measurement, muscle: usize) -> Vec<f64> {
         let s = self.error_signals(m, muscle);
         self.network
@@ -218,7 +218,7 @@ impl NeuroFuzzyController {
         }))
     }
 
-    /// ẇ = −η ∂E/∂w (1/s) of muscle `muscle` at the current state and measurement `m`.
+    /// ẇ = −η ∂E/∂w (1/s) of muscle `muscle` (< 10, else panics) at the current state and measurement `m`.
     pub fn weight_rates(
         &self,
         m: &Measurement,
