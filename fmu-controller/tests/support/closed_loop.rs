@@ -1,9 +1,12 @@
 //! The closed loop of a controller core with the plant core, at a fixed communication step.
 //!
-//! Order of one communication step from t_k to t_k+1 = (k + 1)·h (Jacobi-like, as a fixed-step FMI master
-//! with one-step exchange does it): read the plant's node outputs at t_k; the controller's output for
-//! them (direct feed-through: α(t_k) = Σ w(t_k) φ(e(t_k), ė(t_k))); `plant.advance` over h with those
-//! activations held; then `controller.step` over h with the t_k measurement held.
+//! Order of one communication step from t_k to t_k+1 = (k + 1)·h: read the plant's node outputs at t_k;
+//! the controller's output for them (direct feed-through: α(t_k) = Σ w(t_k) φ(e(t_k), ė(t_k))); then
+//! `plant.advance` over h with those activations held, and `controller.step` over h with the t_k
+//! measurement held. Both advance from the same t_k data (Jacobi-like); the controller output has no
+//! extra delay, as with a master that steps the plant first (Gauss-Seidel). `CLOSED_LOOP_DELAY=1` feeds
+//! the plant the output computed from the t_k-1 measurement instead, which is what a Jacobi master that
+//! reads every output after the step and then sets the inputs does with this feed-through controller.
 #![allow(dead_code)]
 
 use fmu_controller::Controller;
@@ -92,9 +95,7 @@ pub fn run_perturbed(
         .and_then(|v| v.parse().ok())
         .unwrap_or(0);
     let tail_from = steps.saturating_sub((1.0 / h_s).round() as usize);
-    // Tuning aid: CLOSED_LOOP_DELAY=1 feeds the plant the controller output of the previous
-    // measurement (what a Jacobi master that reads outputs before setting inputs does with a
-    // feed-through controller).
+    // Tuning aid: CLOSED_LOOP_DELAY=1, see the module documentation.
     let delayed = std::env::var("CLOSED_LOOP_DELAY").as_deref() == Ok("1");
     let mut previous = measurement(&plant, &state, &inputs);
     for k in 0..steps {
