@@ -24,7 +24,7 @@ def test_validate_reports_no_problem(spine_plant_fmu):
 
 def test_small_loads_with_zero_activations_settle(spine_plant_fmu):
     # 10 N per level, 50 N in all, is far below the column's ~130 N Euler load: the open-loop column
-    # deflects a little and comes to rest (mass-proportional damping 200/s).
+    # deflects a little and comes to rest (mass-proportional damping, see the FMU's documentation).
     start = {f"load.{n}.P": 10.0 for n in NODES}
     outputs = [f"node.{n}.z" for n in NODES] + [f"node.{n}.z_dot" for n in NODES]
     result = simulate_fmu(str(spine_plant_fmu), stop_time=20.0, start_values=start, output=outputs)

@@ -112,20 +112,22 @@ E = EI/I). The paper's Hughes-Liu beam is shear-deformable; decided: Timoshenko 
 default, Euler-Bernoulli as an option. Geometric non-linearity by a 2D corotational formulation (Crisfield
 1991); one element per segment by default (a parameter, for mesh studies).</li>
 <li><b>Loads</b> (paper Table 1): vertical (-X), fixed direction, ramped linearly from 0 to P over
-<code>load.ramp_time</code> (0.2 s) from the experiment's start time, then held. Defaults are load case 1
-(635 N at L1, D = 50 mm). <code>load.Li.extra</code> inputs add perturbations (paper Fig. 7).</li>
+<code>load.ramp_time</code> ({RAMP} s) from the experiment's start time, then held. Defaults are load case 1
+({P1} N at L1, D = {D} mm). <code>load.Li.extra</code> inputs add perturbations (paper Fig. 7).</li>
 <li><b>Muscles</b> (paper Eqs. 1-4): F = f_max (&alpha; f_l(l) f_v(l&#775;) + f_p(l)), f_max = 800 N,
 l&#775;_max = l0 / 0.1 s. Decided: l0 is each muscle's length in the initial geometry; f_l is clamped at
 &ge; 0; the passive force f_p is off by default (<code>muscle.passive</code>), because with l0 = initial
 length it would put about 40 N in every muscle at rest. Activations outside [0, 1] are clamped (with a
 warning once per muscle); NaN is rejected with fmi2Error.</li>
 <li><b>Dynamics</b>: the paper is quasi-static, but the open-loop posture is unstable, so the transient
-needs mass and damping. Decided: lumped vertebra masses (1 kg each) plus the beam density, mass-proportional
-Rayleigh damping (200/s, standing for the surrounding tissue), and an implicit generalised-&alpha;
-integrator (&rho;&infin; = 0.8) with Newton iterations on the corotational tangent, in internal sub-steps of
-at most 1 ms inside each communication step (halved on Newton failure). All are parameters below.</li>
+needs mass and damping. Decided: lumped vertebra masses ({VERTEBRA_KG} kg each), plus, by default, the mass
+whose weight is each node's load (P/g, the upper-body mass the paper represents by forces only:
+<code>mass.carried_from_loads</code> = {CARRIED}), plus the beam density; mass-proportional Rayleigh damping
+({ALPHA}/s, standing for the surrounding tissue); and an implicit generalised-&alpha; integrator
+(&rho;&infin; = {RHO}) with Newton iterations on the corotational tangent, in internal sub-steps of at most
+{SUBSTEP_MS} ms inside each communication step (halved on Newton failure). All are parameters below.</li>
 <li><b>Instability</b>: when a vertebra's lateral deflection from its reference Z exceeds
-<code>stability.lateral_deflection_bound</code> (20 mm), or the integrator fails even at the smallest
+<code>stability.lateral_deflection_bound</code> ({BOUND} mm), or the integrator fails even at the smallest
 sub-step, <code>fmi2DoStep</code> returns fmi2Discard with the reason logged (category logStatusDiscard),
 <code>fmi2GetBooleanStatus(fmi2Terminated)</code> becomes true and
 <code>fmi2GetRealStatus(fmi2LastSuccessfulTime)</code> gives the time of the last good state, whose outputs
@@ -173,7 +175,17 @@ version 2.0.</li>
 /// The complete `_main.html`.
 pub fn main_html() -> String {
     let d = Described::<SpinePlant>::try_new().expect("the SpinePlant variable table is valid");
-    let mut out = String::from(HEAD);
+    let p = fmu_plant::PlantParams::default();
+    let mut out = HEAD
+        .replace("{VERTEBRA_KG}", &format!("{}", p.vertebra_mass_t * 1000.0))
+        .replace("{CARRIED}", &p.carried_mass_from_loads.to_string())
+        .replace("{ALPHA}", &format!("{}", p.rayleigh_alpha_per_s))
+        .replace("{RHO}", &format!("{}", p.rho_infinity))
+        .replace("{SUBSTEP_MS}", &format!("{}", p.max_substep_s * 1000.0))
+        .replace("{BOUND}", &format!("{}", p.lateral_deflection_bound_mm))
+        .replace("{RAMP}", &format!("{}", p.ramp_time_s))
+        .replace("{P1}", &format!("{}", p.loads_n[0]))
+        .replace("{D}", &format!("{}", p.origin_distance_mm));
     out.push_str(&format!(
         "<p>GUID of this build's modelDescription: <code>{}</code>.</p>\n",
         escape(d.guid())

@@ -67,7 +67,7 @@ fn parameters() -> Vec<V> {
             format!("load.{node}.P"),
             format!(
                 "Gravitational load P at {node} (N), acting in -X, ramped linearly from 0 over load.ramp_time \
-                 then held (Table 1; default case 1)"
+                 then held (Table 1)"
             ),
             units::N,
             None,
@@ -103,7 +103,7 @@ fn parameters() -> Vec<V> {
     ));
     v.push(V::boolean_parameter(
         "muscle.passive",
-        "Include the passive force f_p of Eq. 4 (default false: the paper's Table 3 does not show it)",
+        "Include the passive force f_p of Eq. 4 (the model spec decides off: the paper's Table 3 does not show it)",
         |m: &SpinePlant| m.params.passive_force,
         |m: &mut SpinePlant, b| {
             m.params.passive_force = b;
@@ -129,7 +129,7 @@ fn parameters() -> Vec<V> {
     ));
     v.push(param!(
         "beam.I",
-        "Second moment of area I (mm4, > 0) giving Young's modulus E = EI / I (default 35^4/12)",
+        "Second moment of area I (mm4, > 0) giving Young's modulus E = EI / I (35^4/12 for the paper's 35 mm square)",
         MM4,
         Some(0.0),
         None,
@@ -154,7 +154,7 @@ fn parameters() -> Vec<V> {
     v.push(
         V::integer_parameter(
             "beam.theory",
-            "Local beam law: 0 = Timoshenko (shear-deformable, default), 1 = Euler-Bernoulli (shear-rigid)",
+            "Local beam law: 0 = Timoshenko (shear-deformable), 1 = Euler-Bernoulli (shear-rigid)",
             |m: &SpinePlant| match m.params.theory {
                 BeamTheory::Timoshenko => 0,
                 BeamTheory::EulerBernoulli => 1,
@@ -199,7 +199,7 @@ fn parameters() -> Vec<V> {
     }
     v.push(param!(
         "mass.density",
-        "Beam density lumped to the nodes (t/mm3 = 1e12 kg/m3; default 1.1e-9 = 1100 kg/m3)",
+        "Beam density lumped to the nodes (t/mm3 = 1e12 kg/m3; 1.1e-9 t/mm3 = 1100 kg/m3)",
         units::TONNE_PER_MM3,
         Some(0.0),
         None,
@@ -207,16 +207,27 @@ fn parameters() -> Vec<V> {
     ));
     v.push(param!(
         "mass.vertebra",
-        "Lumped mass at each vertebra node L1..L5 (t = 1000 kg; default 1e-3 t = 1 kg); sets how fast the \
+        "Lumped mass at each vertebra node L1..L5 (t = 1000 kg; 1e-3 t = 1 kg); with the carried mass it sets how fast the \
          unstable open-loop column falls",
         units::TONNE,
         Some(0.0),
         None,
         |p| p.vertebra_mass_t
     ));
+    v.push(V::boolean_parameter(
+        "mass.carried_from_loads",
+        "Each vertebra node also carries the mass whose weight is its load, P / g (g = 9806.65 mm/s2): the \
+         upper-body mass the paper represents by forces only (case 1: 64.7 kg at L1)",
+        |m: &SpinePlant| m.params.carried_mass_from_loads,
+        |m: &mut SpinePlant, b| {
+            m.params.carried_mass_from_loads = b;
+            m.parameter_changed();
+            Ok(())
+        },
+    ));
     v.push(param!(
         "mass.vertebra_radius_of_gyration",
-        "Radius of gyration of each vertebra mass about its node (mm), rotary inertia m r^2 (default 35/sqrt(6))",
+        "Radius of gyration of each vertebra mass about its node (mm), rotary inertia m r^2 (35/sqrt(6) for a 35 mm square block)",
         units::MM,
         Some(0.0),
         None,
@@ -224,8 +235,8 @@ fn parameters() -> Vec<V> {
     ));
     v.push(param!(
         "damping.rayleigh_alpha",
-        "Mass-proportional Rayleigh damping alpha (1/s) in C = alpha M + beta K0 (default 200/s: the \
-         surrounding tissue's damping)",
+        "Mass-proportional Rayleigh damping alpha (1/s) in C = alpha M + beta K0, M with the carried mass \
+         (stands for the surrounding tissue's damping)",
         units::PER_S,
         Some(0.0),
         None,
@@ -233,7 +244,7 @@ fn parameters() -> Vec<V> {
     ));
     v.push(param!(
         "damping.rayleigh_beta",
-        "Stiffness-proportional Rayleigh damping beta (s), K0 the reference linear stiffness (default 0)",
+        "Stiffness-proportional Rayleigh damping beta (s), K0 the reference linear stiffness",
         units::S,
         Some(0.0),
         None,
@@ -242,7 +253,7 @@ fn parameters() -> Vec<V> {
     v.push(param!(
         "integrator.rho_infinity",
         "Spectral radius at infinity of the generalised-alpha integrator, in [0, 1] (1 = no numerical \
-         dissipation; default 0.8)",
+         dissipation)",
         units::ONE,
         Some(0.0),
         Some(1.0),
@@ -250,7 +261,7 @@ fn parameters() -> Vec<V> {
     ));
     v.push(param!(
         "integrator.max_substep",
-        "Largest internal sub-step (s, > 0); a communication step is split evenly (default 1e-3 s)",
+        "Largest internal sub-step (s, > 0); a communication step is split evenly",
         units::S,
         Some(0.0),
         None,
@@ -258,7 +269,7 @@ fn parameters() -> Vec<V> {
     ));
     v.push(param!(
         "integrator.min_substep",
-        "Smallest sub-step of the halving on Newton failure (s, > 0, <= max_substep; default 1e-6 s)",
+        "Smallest sub-step of the halving on Newton failure (s, > 0, <= max_substep)",
         units::S,
         Some(0.0),
         None,
@@ -267,7 +278,7 @@ fn parameters() -> Vec<V> {
     v.push(param!(
         "integrator.newton_tolerance",
         "Newton convergence bound on the infinity norm of the dynamic residual (N, N.mm on rotations; \
-         default 1e-7)",
+         > 0)",
         units::N,
         Some(0.0),
         None,
@@ -276,7 +287,7 @@ fn parameters() -> Vec<V> {
     v.push(param!(
         "integrator.newton_increment_tolerance",
         "Second Newton criterion: a correction with infinity norm below this (mm, rad), from a residual \
-         within 100 x newton_tolerance, ends the iteration (> 0; default 1e-10 mm)",
+         within 100 x newton_tolerance, ends the iteration (> 0)",
         units::MM,
         Some(0.0),
         None,
@@ -284,7 +295,7 @@ fn parameters() -> Vec<V> {
     ));
     v.push(integer_count(
         "integrator.max_newton_iterations",
-        "Newton iterations per sub-step before it is halved (1..1000; default 30)",
+        "Newton iterations per sub-step before it is halved (1..1000)",
         1,
         1000,
         |p| p.max_newton_iterations,
@@ -293,7 +304,7 @@ fn parameters() -> Vec<V> {
     v.push(param!(
         "stability.lateral_deflection_bound",
         "Instability bound: a vertebra node's |Z - Z_ref| beyond it stops the simulation with fmi2Discard \
-         (mm, > 0; default 20)",
+         (mm, > 0)",
         units::MM,
         Some(0.0),
         None,

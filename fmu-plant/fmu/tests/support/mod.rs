@@ -2,8 +2,8 @@
 //! logger that records every message, so tests see the library exactly as an importer does.
 //!
 //! The cdylib: cargo builds the `cdylib` crate type of this package's library before its integration
-//! tests, as `target/<profile>/deps/libspine_plant_fmu.so` (and a copy one folder up); the test binary
-//! lives in that `deps` folder.
+//! tests, as `target/<profile>/deps/libspine_plant_fmu.so`, the folder of the test binary itself. (The
+//! copy in `target/<profile>/` is only refreshed by `cargo build`, so it may be stale: not used.)
 #![allow(dead_code)]
 
 use fmi_export::Described;
@@ -22,14 +22,16 @@ pub const ERROR: fmi2Status = 3;
 /// Path of the built cdylib.
 pub fn library_path() -> PathBuf {
     let exe = std::env::current_exe().expect("test executable path");
-    let deps = exe.parent().expect("deps folder");
-    for dir in [deps.to_path_buf(), deps.join("..")] {
-        let p = dir.join("libspine_plant_fmu.so");
-        if p.is_file() {
-            return p;
-        }
-    }
-    panic!("libspine_plant_fmu.so not found next to {}", exe.display());
+    let p = exe
+        .parent()
+        .expect("deps folder")
+        .join("libspine_plant_fmu.so");
+    assert!(
+        p.is_file(),
+        "{} not found: cargo builds it next to the test binary",
+        p.display()
+    );
+    p
 }
 
 /// The 34 functions of one loaded library.
