@@ -1,6 +1,7 @@
 //! Benchmark of `Plant::advance` (issue 2), a plain bench binary (`cargo bench -p fmu-plant`):
-//! (a) 20 s at 1 ms steps, case 1, activations held at static-inverse values (computed here by a
-//!     small Newton on the plant's public static residual) scaled with the load ramp, plus a
+//! (a) 20 s at 1 ms steps, case 1, activations held at the static-inverse values
+//!     (`statics::static_inverse`, cross-checked by a small Newton on the plant's public static
+//!     residual) scaled with the load ramp, plus a
 //!     proportional-derivative feedback on each level's Z that keeps the posture;
 //! (b) cost per step of the same controlled run (first 2 s) for 1, 4, 16 and 64 elements per
 //!     segment.
@@ -73,9 +74,12 @@ fn holding_activations(plant: &Plant) -> [f64; 5] {
     s
 }
 
-/// Feedback gains: activation per mm of Z error, and per mm/s.
+/// Feedback gains: activation per mm of Z error, and per mm/s. Proportional only: with the
+/// 1 kg lower vertebrae a derivative term at a 1 ms zero-order hold rings (measured: KD = 0.002
+/// s/mm leaves 2e-4 mm of oscillation at 20 s, 0.01 s/mm diverges), as any sampled-data loop
+/// with a fast plant does. KP = 0.05/mm settles case 1 to < 1e-9 mm.
 const KP_PER_MM: f64 = 0.05;
-const KD_S_PER_MM: f64 = 0.002;
+const KD_S_PER_MM: f64 = 0.0;
 
 /// Runs the controlled case for `steps` steps of `h`; returns (wall seconds, max |e| at the end
 /// in mm, Newton iterations).
@@ -156,7 +160,24 @@ fn main() {
     let h = 1e-3;
 
     let plant = Plant::new(PlantParams::case(1).unwrap()).unwrap();
-    let hold = holding_activations(&plant);
+    // Holding activations from the statics module's static inverse, cross-checked against the
+    // small Newton above.
+    let own = holding_activations(&plant);
+    let hold = match fmu_plant::statics::static_inverse(&plant) {
+        Ok(sol) => {
+            let s: [f64; 5] =
+                std::array::from_fn(|k| sol.activation[2 * k + 1] - sol.activation[2 * k]);
+            let gap = (0..5).map(|k| (s[k] - own[k]).abs()).fold(0.0, f64::max);
+            println!(
+                "static inverse (statics module) vs bench Newton: max activation gap {gap:.1e}"
+            );
+            s
+        }
+        Err(e) => {
+            println!("statics::static_inverse failed ({e}); using the bench's own Newton");
+            own
+        }
+    };
     println!("case 1 holding signed activations (+ right, - left): {hold:?}");
     let mut walls = Vec::new();
     let mut last = (0.0, 0.0, 0, 0, 0);

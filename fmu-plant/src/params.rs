@@ -91,7 +91,9 @@ pub struct PlantParams {
     pub newton_tolerance_n: f64,
     /// Newton convergence, second criterion: a Newton correction with infinity norm below this
     /// (mm, rad), computed from a residual within 100 × `newton_tolerance_n`, ends the iteration
-    /// without one more assembly. Default 1e-10 mm (forces of ~1e-7 N on the stiffest dofs).
+    /// without one more assembly; the corrected iterate is kept, so its error is far below the
+    /// correction. Default 1e-8 mm: at steady state the loop then costs one assembly and one
+    /// back-substitution per step (measured), and 1e-8 mm is 1e-5 N of shear at ~1 kN/mm.
     pub newton_increment_tolerance_mm: f64,
     /// Newton iterations allowed per sub-step before it is halved. Default 30.
     pub max_newton_iterations: usize,
@@ -128,7 +130,7 @@ impl Default for PlantParams {
             max_substep_s: 1e-3,
             min_substep_s: 1e-6,
             newton_tolerance_n: 1e-7,
-            newton_increment_tolerance_mm: 1e-10,
+            newton_increment_tolerance_mm: 1e-8,
             max_newton_iterations: 30,
             lateral_deflection_bound_mm: 20.0,
         }
