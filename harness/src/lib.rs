@@ -7,3 +7,4 @@ pub mod master;
 pub mod results;
 pub mod ssp;
 pub mod summary;
+pub mod report;

@@ -1,0 +1,535 @@
+//! The co-simulation experiments of the reproduction, through the master and the built FMUs:
+//! controlled runs of cases 1-5 with both controllers, uncontrolled runs (the plant alone, all
+//! activations at their start value 0), and the case-2 load sweep. Runs go in parallel (rayon)
+//! with a progress bar.
+//!
+//! The Fig. 7 perturbation changes the plant input `load.L1.extra` during a run; the master's
+//! `Simulation::run` has no input schedule, so [`perturbation`] steps the master's set-up system
+//! in its own Jacobi loop.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use fmu_plant::PlantParams;
+use rayon::prelude::*;
+
+use super::data::{
+    CASES, ControlledFailure, ControllerKind, ModellingDecision, PerturbationRun, Reproduction,
+    RunFailure, SweepPoint,
+};
+use super::decisions;
+use super::from_table;
+use super::run::progress_bar;
+use crate::fmi::{Causality, Fmu, NullSink};
+use crate::master::{Algorithm, Experiment, Simulation};
+use crate::results::Table;
+use crate::ssp::{Component, Endpoint, PLANT, ParameterBinding, System, Wiring, spine_system};
+
+/// Where the three FMUs are (`cargo xtask dist` writes them into `dist/`).
+#[derive(Clone, Debug)]
+pub struct FmuPaths {
+    /// `SpinePlant.fmu`.
+    pub plant: PathBuf,
+    /// `NeuroFuzzyController.fmu`.
+    pub neuro_fuzzy: PathBuf,
+    /// `PidController.fmu`.
+    pub pid: PathBuf,
+}
+
+impl FmuPaths {
+    /// The three FMUs under `dist`.
+    pub fn in_dir(dist: &Path) -> FmuPaths {
+        FmuPaths {
+            plant: dist.join("SpinePlant.fmu"),
+            neuro_fuzzy: dist.join("NeuroFuzzyController.fmu"),
+            pid: dist.join("PidController.fmu"),
+        }
+    }
+
+    fn controller(&self, kind: ControllerKind) -> &Path {
+        match kind {
+            ControllerKind::NeuroFuzzy => &self.neuro_fuzzy,
+            ControllerKind::Pid => &self.pid,
+        }
+    }
+}
+
+/// Times and coupling of the co-simulations.
+#[derive(Clone, Debug)]
+pub struct CosimSettings {
+    /// Stop time, s (the paper: 20 s).
+    pub stop_s: f64,
+    /// Communication step, s (issue 6: 1 ms).
+    pub step_s: f64,
+    /// Coupling algorithm.
+    pub algorithm: Algorithm,
+    /// Record every k steps for the runs whose histories are plotted over 0-0.5 s (case 1 with
+    /// the NeuroFuzzyController): 1 keeps every step.
+    pub record_every_detailed: usize,
+    /// Record every k steps for the other runs (only their end state and max |e| are reported).
+    pub record_every: usize,
+    /// Loads P at L1 of the sweep, N (issue 6: 150 to 750 N in steps of 50 N).
+    pub sweep_loads_n: Vec<f64>,
+    /// Extra load at L1 of the perturbation, N (the paper's Fig. 7: 100 N).
+    pub perturbation_load_n: f64,
+    /// How long it is held, s (the paper: 0.5 s); it starts at `stop_s`, once case 1 settled.
+    pub perturbation_duration_s: f64,
+    /// Simulated time after the load is removed, s.
+    pub perturbation_tail_s: f64,
+    /// Plant parameters applied after the case's (e.g. `mass.vertebra` = `0.05`), as
+    /// (variable, value text); empty = the FMU's defaults. Reported in the decisions.
+    pub plant_overrides: Vec<(String, String)>,
+}
+
+impl Default for CosimSettings {
+    fn default() -> Self {
+        CosimSettings {
+            stop_s: 20.0,
+            step_s: 1e-3,
+            algorithm: Algorithm::Jacobi,
+            record_every_detailed: 1,
+            record_every: 10,
+            sweep_loads_n: (0..13).map(|i| 150.0 + 50.0 * f64::from(i)).collect(),
+            perturbation_load_n: super::reference::PERTURBATION_LOAD_N,
+            perturbation_duration_s: super::reference::PERTURBATION_DURATION_S,
+            perturbation_tail_s: 2.0,
+            plant_overrides: Vec::new(),
+        }
+    }
+}
+
+/// The plant's parameter bindings of `case` (Table 1 loads and D), with P at L1 overridden by
+/// `load_l1_n` if given, then the settings' overrides.
+pub fn parameters(
+    s: &CosimSettings,
+    case: u8,
+    load_l1_n: Option<f64>,
+) -> Result<Vec<ParameterBinding>, RunFailure> {
+    let mut out = case_parameters(case, load_l1_n)?;
+    out.extend(
+        s.plant_overrides
+            .iter()
+            .map(|(variable, value)| ParameterBinding {
+                target: Endpoint {
+                    component: PLANT.into(),
+                    variable: variable.clone(),
+                },
+                value: value.clone(),
+            }),
+    );
+    Ok(out)
+}
+
+/// The plant's parameter bindings of `case` (Table 1 loads and D), with P at L1 overridden by
+/// `load_l1_n` if given.
+pub fn case_parameters(
+    case: u8,
+    load_l1_n: Option<f64>,
+) -> Result<Vec<ParameterBinding>, RunFailure> {
+    let p = PlantParams::case(case).map_err(|e| RunFailure::new(e.to_string()))?;
+    let bind = |variable: String, value: f64| ParameterBinding {
+        target: Endpoint {
+            component: PLANT.into(),
+            variable,
+        },
+        value: format!("{value}"),
+    };
+    let mut out: Vec<ParameterBinding> = super::data::NODES
+        .iter()
+        .zip(p.loads_n)
+        .map(|(n, load)| bind(format!("load.{n}.P"), load))
+        .collect();
+    if let Some(l1) = load_l1_n {
+        out[0] = bind("load.L1.P".into(), l1);
+    }
+    out.push(bind("muscle.origin_distance".into(), p.origin_distance_mm));
+    Ok(out)
+}
+
+/// The target Z of the five nodes (Table 2, the plant's reference shape), mm.
+pub fn targets_mm() -> [f64; 5] {
+    PlantParams::default().node_z_mm
+}
+
+fn experiment(s: &CosimSettings, record_every: usize) -> Experiment {
+    Experiment {
+        start: 0.0,
+        stop: s.stop_s,
+        step: s.step_s,
+        algorithm: s.algorithm.clone(),
+        record_every,
+        tolerance: None,
+    }
+}
+
+/// Runs `system`; returns the table and, if the run stopped early, the failure.
+fn simulate(system: &System, exp: Experiment) -> Result<(Table, Option<RunFailure>), RunFailure> {
+    let mut sim = Simulation::new(system, exp, Arc::new(NullSink))
+        .map_err(|e| RunFailure::new(format!("cannot set up the system: {e}")))?;
+    let mut table = Table::default();
+    let outcome = sim
+        .run(&mut table, &mut |_| {})
+        .map_err(|e| RunFailure::new(e.to_string()))?;
+    let failure = outcome.failure.map(|f| RunFailure {
+        time_s: Some(f.time),
+        message: f.reason.clone(),
+    });
+    Ok((table, failure))
+}
+
+/// One controlled run of `case` with controller `kind`.
+pub fn controlled(
+    paths: &FmuPaths,
+    s: &CosimSettings,
+    case: u8,
+    kind: ControllerKind,
+) -> Result<super::data::ControlledRun, RunFailure> {
+    let system = spine_system(
+        &paths.plant,
+        paths.controller(kind),
+        parameters(s, case, None)?,
+    );
+    let every = if case == 1 && kind == ControllerKind::NeuroFuzzy {
+        s.record_every_detailed
+    } else {
+        s.record_every
+    };
+    let (table, failure) = simulate(&system, experiment(s, every))?;
+    if let Some(f) = failure {
+        return Err(f);
+    }
+    from_table::controlled_run(case, kind, &table, targets_mm(), s.step_s).map_err(RunFailure::new)
+}
+
+/// One uncontrolled run of `case`: the plant alone, activations at their start value 0.
+pub fn uncontrolled(
+    paths: &FmuPaths,
+    s: &CosimSettings,
+    case: u8,
+) -> Result<super::data::UncontrolledRun, RunFailure> {
+    let system = System {
+        name: format!("uncontrolled-case-{case}"),
+        components: vec![Component {
+            name: PLANT.into(),
+            source: paths.plant.clone(),
+        }],
+        wiring: Wiring::IdenticalNames,
+        parameters: parameters(s, case, None)?,
+    };
+    let (table, failure) = simulate(&system, experiment(s, 1))?;
+    from_table::uncontrolled_run(case, &table, targets_mm(), failure.and_then(|f| f.time_s))
+        .map_err(RunFailure::new)
+}
+
+/// One point of the case-2 load sweep with the NeuroFuzzyController.
+pub fn sweep_point(paths: &FmuPaths, s: &CosimSettings, load_l1_n: f64) -> SweepPoint {
+    let run = parameters(s, 2, Some(load_l1_n)).and_then(|params| {
+        let system = spine_system(&paths.plant, &paths.neuro_fuzzy, params);
+        let (table, failure) = simulate(&system, experiment(s, s.record_every))?;
+        if let Some(f) = failure {
+            return Err(f);
+        }
+        from_table::controlled_run(
+            2,
+            ControllerKind::NeuroFuzzy,
+            &table,
+            targets_mm(),
+            s.step_s,
+        )
+        .map_err(RunFailure::new)
+    });
+    match run {
+        Ok(r) => SweepPoint {
+            load_l1_n,
+            max_abs_error_mm: Some(r.max_abs_error_mm),
+            steady: Ok(r.steady),
+        },
+        Err(f) => SweepPoint {
+            load_l1_n,
+            max_abs_error_mm: None,
+            steady: Err(f),
+        },
+    }
+}
+
+/// Value references of the plant variables the perturbation reads or writes.
+struct PlantRefs {
+    z: [u32; 5],
+    z_dot: [u32; 5],
+    force: [u32; 10],
+    extra_l1: u32,
+}
+
+fn plant_refs(md: &crate::fmi::ModelDescription) -> Result<PlantRefs, RunFailure> {
+    let r = |name: String| {
+        md.variable(&name)
+            .map(|v| v.value_reference)
+            .ok_or_else(|| RunFailure::new(format!("the plant FMU has no variable `{name}`")))
+    };
+    let mut refs = PlantRefs {
+        z: [0; 5],
+        z_dot: [0; 5],
+        force: [0; 10],
+        extra_l1: r("load.L1.extra".into())?,
+    };
+    for (i, n) in super::data::NODES.iter().enumerate() {
+        refs.z[i] = r(format!("node.{n}.z"))?;
+        refs.z_dot[i] = r(format!("node.{n}.z_dot"))?;
+    }
+    for (m, name) in super::data::MUSCLES.iter().enumerate() {
+        refs.force[m] = r(format!("muscle.{name}.force"))?;
+    }
+    Ok(refs)
+}
+
+/// The Fig. 7 perturbation: case 1 with the NeuroFuzzyController settles until `stop_s`, then
+/// `perturbation_load_n` at L1 for `perturbation_duration_s`, then `perturbation_tail_s` without.
+///
+/// The master sets up the system (FMUs, connections, parameters, initialisation); the stepping is
+/// a Jacobi loop here, because it must change the plant input `load.L1.extra` during the run and
+/// `Simulation::run` has no input schedule. The history covers the last 0.5 s of settling and
+/// everything after, every step.
+pub fn perturbation(paths: &FmuPaths, s: &CosimSettings) -> Result<PerturbationRun, RunFailure> {
+    let system = spine_system(&paths.plant, &paths.neuro_fuzzy, parameters(s, 1, None)?);
+    let start = s.stop_s;
+    let off = start + s.perturbation_duration_s;
+    let end = off + s.perturbation_tail_s;
+    let exp = Experiment {
+        start: 0.0,
+        stop: end,
+        algorithm: Algorithm::Jacobi,
+        ..experiment(s, 1)
+    };
+    let mut sim = Simulation::new(&system, exp.clone(), Arc::new(NullSink))
+        .map_err(|e| RunFailure::new(format!("cannot set up the system: {e}")))?;
+    let names: Vec<String> = sim.component_names().to_vec();
+    let plant_i = names
+        .iter()
+        .position(|n| n == PLANT)
+        .ok_or_else(|| RunFailure::new("no plant"))?;
+    let refs = plant_refs(sim.fmu(plant_i).description())?;
+    let connections = sim.connections().to_vec();
+    let targets = targets_mm();
+    let mut h = super::data::TimeHistory::default();
+    let mut values = vec![0.0; connections.len()];
+    let fail = |t: f64, e: String| RunFailure {
+        time_s: Some(t),
+        message: e,
+    };
+    let n_steps = exp.step_count();
+    for n in 0..=n_steps {
+        let t = exp.time(n);
+        let extra = if t >= start - 1e-9 && t < off - 1e-9 {
+            s.perturbation_load_n
+        } else {
+            0.0
+        };
+        if t >= start - 0.5 - 1e-9 {
+            let plant = sim
+                .instance_mut(PLANT)
+                .ok_or_else(|| RunFailure::new("no plant"))?;
+            let mut z = [0.0; 5];
+            let mut z_dot = [0.0; 5];
+            let mut f = [0.0; 10];
+            plant
+                .get_real(&refs.z, &mut z)
+                .map_err(|e| fail(t, e.to_string()))?;
+            plant
+                .get_real(&refs.z_dot, &mut z_dot)
+                .map_err(|e| fail(t, e.to_string()))?;
+            plant
+                .get_real(&refs.force, &mut f)
+                .map_err(|e| fail(t, e.to_string()))?;
+            h.time_s.push(t);
+            for k in 0..5 {
+                h.error_mm[k].push(targets[k] - z[k]);
+                h.error_rate_mm_per_s[k].push(-z_dot[k]);
+            }
+            for (col, v) in h.muscle_force_n.iter_mut().zip(f) {
+                col.push(v);
+            }
+            h.extra_load_l1_n.push(extra);
+        }
+        if n == n_steps {
+            break;
+        }
+        // Jacobi: every output at t_n first, then every input, then every step.
+        for (c, v) in connections.iter().zip(values.iter_mut()) {
+            let mut out = [0.0];
+            let inst = sim
+                .instance_mut(&names[c.start_component])
+                .ok_or_else(|| RunFailure::new("no instance"))?;
+            inst.get_real(&[c.start_reference], &mut out)
+                .map_err(|e| fail(t, e.to_string()))?;
+            *v = c.factor * out[0] + c.offset;
+        }
+        for (c, v) in connections.iter().zip(&values) {
+            let inst = sim
+                .instance_mut(&names[c.end_component])
+                .ok_or_else(|| RunFailure::new("no instance"))?;
+            inst.set_real(&[c.end_reference], &[*v])
+                .map_err(|e| fail(t, e.to_string()))?;
+        }
+        let plant = sim
+            .instance_mut(PLANT)
+            .ok_or_else(|| RunFailure::new("no plant"))?;
+        plant
+            .set_real(&[refs.extra_l1], &[extra])
+            .map_err(|e| fail(t, e.to_string()))?;
+        let h_step = exp.time(n + 1) - t;
+        for name in &names {
+            let inst = sim
+                .instance_mut(name)
+                .ok_or_else(|| RunFailure::new("no instance"))?;
+            let status = inst.do_step(t, h_step, true);
+            if !status.is_success() {
+                let why = inst
+                    .last_message()
+                    .map_or_else(|| format!("{status}"), |m| m.message);
+                return Err(fail(
+                    t,
+                    format!("{name}: fmi2DoStep returned {status}: {why}"),
+                ));
+            }
+        }
+    }
+    h.validate().map_err(RunFailure::new)?;
+    let from = h
+        .time_s
+        .iter()
+        .position(|&t| t >= start - 1e-9)
+        .unwrap_or(0);
+    let max_abs_error_mm = (from..h.time_s.len())
+        .map(|i| h.max_abs_error_at(i))
+        .fold(0.0, f64::max);
+    let final_abs_error_mm = h.max_abs_error_at(h.time_s.len() - 1);
+    Ok(PerturbationRun {
+        case: 1,
+        extra_load_n: s.perturbation_load_n,
+        start_s: start,
+        duration_s: s.perturbation_duration_s,
+        max_abs_error_mm,
+        final_abs_error_mm,
+        history: h,
+    })
+}
+
+/// The parameters an FMU declares, with their start values, as modelling decisions (group = the
+/// model name; note = the FMU's own description).
+pub fn fmu_decisions(path: &Path) -> Result<Vec<ModellingDecision>, RunFailure> {
+    let md = Fmu::read_model_description(path).map_err(|e| RunFailure::new(e.to_string()))?;
+    Ok(md
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Parameter)
+        .map(|v| ModellingDecision {
+            group: md.model_name.clone(),
+            name: v.name.clone(),
+            value: match &v.start {
+                Some(crate::fmi::Value::Real(x)) => decisions::format_number(*x),
+                Some(other) => other.to_string(),
+                None => "—".into(),
+            },
+            unit: v.unit.clone().unwrap_or_default(),
+            note: v.description.clone().unwrap_or_default(),
+        })
+        .collect())
+}
+
+enum Task {
+    Controlled(u8, ControllerKind),
+    Uncontrolled(u8),
+    Sweep(f64),
+    Perturbation,
+}
+
+enum Done {
+    Controlled(
+        u8,
+        ControllerKind,
+        Result<Box<super::data::ControlledRun>, RunFailure>,
+    ),
+    Uncontrolled(u8, Result<super::data::UncontrolledRun, RunFailure>),
+    Sweep(SweepPoint),
+    Perturbation(Box<Result<PerturbationRun, RunFailure>>),
+}
+
+/// Runs every co-simulation experiment in parallel and fills those parts of `rep`, plus the
+/// controllers' parameters as decisions.
+pub fn run_cosim(rep: &mut Reproduction, paths: &FmuPaths, s: &CosimSettings) {
+    let mut tasks: Vec<Task> = Vec::new();
+    for c in CASES {
+        tasks.push(Task::Controlled(c, ControllerKind::NeuroFuzzy));
+        tasks.push(Task::Controlled(c, ControllerKind::Pid));
+        tasks.push(Task::Uncontrolled(c));
+    }
+    tasks.push(Task::Perturbation);
+    tasks.extend(s.sweep_loads_n.iter().map(|&p| Task::Sweep(p)));
+    let bar = progress_bar(tasks.len() as u64, "co-simulations");
+    let done: Vec<Done> = tasks
+        .par_iter()
+        .map(|t| {
+            let d = match *t {
+                Task::Controlled(c, k) => {
+                    Done::Controlled(c, k, controlled(paths, s, c, k).map(Box::new))
+                }
+                Task::Uncontrolled(c) => Done::Uncontrolled(c, uncontrolled(paths, s, c)),
+                Task::Sweep(p) => Done::Sweep(sweep_point(paths, s, p)),
+                Task::Perturbation => Done::Perturbation(Box::new(perturbation(paths, s))),
+            };
+            bar.inc(1);
+            d
+        })
+        .collect();
+    bar.finish_and_clear();
+    let mut sweep = super::data::LoadSweep {
+        case: 2,
+        controller: Some(ControllerKind::NeuroFuzzy),
+        points: vec![],
+    };
+    for d in done {
+        match d {
+            Done::Controlled(_, _, Ok(run)) => rep.controlled.push(*run),
+            Done::Controlled(case, controller, Err(failure)) => {
+                rep.controlled_failed.push(ControlledFailure {
+                    case,
+                    controller,
+                    failure,
+                })
+            }
+            Done::Uncontrolled(_, Ok(u)) => rep.uncontrolled.push(u),
+            Done::Uncontrolled(case, Err(f)) => rep
+                .info
+                .notes
+                .push(format!("uncontrolled case {case} could not run: {f}")),
+            Done::Sweep(p) => sweep.points.push(p),
+            Done::Perturbation(p) => rep.perturbation = Some(*p),
+        }
+    }
+    sweep
+        .points
+        .sort_by(|a, b| a.load_l1_n.total_cmp(&b.load_l1_n));
+    rep.sweep = Some(sweep);
+    for (variable, value) in &s.plant_overrides {
+        rep.decisions.push(ModellingDecision {
+            group: "SpinePlant (override)".into(),
+            name: variable.clone(),
+            value: value.clone(),
+            unit: String::new(),
+            note: "set by the reproduction over the FMU's default".into(),
+        });
+    }
+    for path in [&paths.plant, &paths.neuro_fuzzy, &paths.pid] {
+        match fmu_decisions(path) {
+            Ok(d) => rep.decisions.extend(d),
+            Err(f) => rep
+                .info
+                .notes
+                .push(format!("parameters of {}: {f}", path.display())),
+        }
+    }
+    rep.info.algorithm = match &s.algorithm {
+        Algorithm::Jacobi => "jacobi".into(),
+        Algorithm::GaussSeidel { .. } => "gauss-seidel".into(),
+    };
+}
