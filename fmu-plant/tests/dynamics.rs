@@ -354,3 +354,45 @@ fn state_round_trips_through_json_and_resumes_bit_identically() {
     plant.advance(&mut again, &inputs, 1e-3).unwrap();
     assert_eq!(bits(&first), bits(&again));
 }
+
+#[test]
+fn newton_failure_halves_the_substep_and_then_fails_typed() {
+    // A sudden full activation of L1_left at rest under the full load (no ramp) is a violent
+    // transient; with only 2 Newton iterations allowed per sub-step, 1 ms sub-steps fail and are
+    // halved.
+    let params = PlantParams {
+        ramp_time_s: 0.0,
+        max_newton_iterations: 2,
+        ..PlantParams::case(1).unwrap()
+    };
+    let plant = Plant::new(params.clone()).unwrap();
+    let mut inputs = PlantInputs::default();
+    inputs.activation[0] = 1.0;
+    let mut state = plant.initial_state();
+    let r = plant.advance(&mut state, &inputs, 1e-3).unwrap();
+    eprintln!("substeps {} for one 1 ms step", r.substeps);
+    assert!(r.substeps > 1, "expected halving, got {r:?}");
+    assert!((state.time_s - 1e-3).abs() < 1e-15);
+    // Without room to halve (min = max sub-step), the same step is a typed NewtonFailed and the
+    // state is unchanged.
+    let strict = Plant::new(PlantParams {
+        min_substep_s: 1e-3,
+        ..params
+    })
+    .unwrap();
+    let mut s = strict.initial_state();
+    let before = s.clone();
+    match strict.advance(&mut s, &inputs, 1e-3) {
+        Err(PlantError::NewtonFailed {
+            time_s,
+            substep_s,
+            residual_n,
+        }) => {
+            assert_eq!(time_s, 0.0);
+            assert_eq!(substep_s, 1e-3);
+            assert!(residual_n.is_finite() && residual_n > 0.0);
+        }
+        other => panic!("expected NewtonFailed, got {other:?}"),
+    }
+    assert_eq!(s, before);
+}
