@@ -447,3 +447,28 @@ fn segment_loads_follow_the_convention() {
         }
     }
 }
+
+#[test]
+fn plant_and_state_can_cross_threads() {
+    fn assert_send_sync<T: Send + Sync>() {}
+    assert_send_sync::<Plant>();
+    assert_send_sync::<PlantState>();
+    // Two threads stepping one shared plant get the same result as one thread alone.
+    let plant = Plant::new(PlantParams::case(3).unwrap()).unwrap();
+    let inputs = PlantInputs::default();
+    let run = |p: &Plant| {
+        let mut s = p.initial_state();
+        for _ in 0..100 {
+            p.advance(&mut s, &inputs, 1e-3).unwrap();
+        }
+        s
+    };
+    let alone = run(&plant);
+    let (a, b) = std::thread::scope(|sc| {
+        let ha = sc.spawn(|| run(&plant));
+        let hb = sc.spawn(|| run(&plant));
+        (ha.join().unwrap(), hb.join().unwrap())
+    });
+    assert_eq!(a, alone);
+    assert_eq!(b, alone);
+}
