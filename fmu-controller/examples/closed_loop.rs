@@ -3,7 +3,7 @@
 //!
 //! `cargo run --release -p fmu-controller --example closed_loop -- [nf|pid] [case|all] [T_s] [name=value ...]`
 //! where `name=value` sets a controller parameter by its FMU name (e.g. `controller.eta=2`, `pid.L1.kp=1`)
-//! or a plant setting (`plant.mass=...` t, `plant.damping=...` 1/s).
+//! or a plant setting (`plant.mass=...` t, `plant.damping=...` 1/s, `plant.carried=0|1`).
 
 #[path = "../tests/support/closed_loop.rs"]
 mod support;
@@ -30,12 +30,14 @@ fn main() {
     let mut pid = PidParams::default();
     let mut mass = None;
     let mut damping = None;
+    let mut carried = None;
     for kv in args.iter().skip(3) {
         let (k, v) = kv.split_once('=').expect("name=value");
         let v: f64 = v.parse().expect("number");
         match k {
             "plant.mass" => mass = Some(v),
             "plant.damping" => damping = Some(v),
+            "plant.carried" => carried = Some(v != 0.0),
             _ if kind == "pid" => pid.set(k, v).expect("PID parameter"),
             _ => nf.set(k, v).expect("neuro-fuzzy parameter"),
         }
@@ -47,6 +49,9 @@ fn main() {
         }
         if let Some(d) = damping {
             params.rayleigh_alpha_per_s = d;
+        }
+        if let Some(c) = carried {
+            params.carried_mass_from_loads = c;
         }
         let mut controller: Box<dyn Controller> = if kind == "pid" {
             Box::new(PidController::new(pid.clone()).unwrap())

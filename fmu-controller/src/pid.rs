@@ -26,7 +26,7 @@ pub struct PidParams {
 }
 
 /// Default Kp (1/mm) of L1..L5.
-pub const DEFAULT_KP_PER_MM: [f64; 5] = [0.5, 0.5, 0.5, 0.5, 0.5];
+pub const DEFAULT_KP_PER_MM: [f64; 5] = [0.5, 0.1, 0.1, 0.1, 0.1];
 /// Default Ki (1/(mm·s)) of L1..L5.
 pub const DEFAULT_KI_PER_MM_S: [f64; 5] = [2.0, 2.0, 2.0, 2.0, 2.0];
 /// Default Kd (s/mm) of L1..L5.

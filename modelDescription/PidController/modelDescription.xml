@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PidController" guid="{46a02e68-981d-5229-b52c-a8551ba045f6}" description="One PID loop per lumbar level driving the left or the right muscle (never both), a conventional alternative to the NeuroFuzzyController on the same ports" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PidController" guid="{9b406c5e-577f-5054-9367-802e850323d7}" description="One PID loop per lumbar level driving the left or the right muscle (never both), a conventional alternative to the NeuroFuzzyController on the same ports" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PidController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -60,19 +60,19 @@
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="pid.L2.kp" valueReference="6" description="proportional gain Kp of the level&apos;s PID loop, activation per mm of error [0, 10000] 1/mm" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/mm" min="0.0" max="10000.0" start="0.5"/>
+      <Real unit="1/mm" min="0.0" max="10000.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="pid.L3.kp" valueReference="7" description="proportional gain Kp of the level&apos;s PID loop, activation per mm of error [0, 10000] 1/mm" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/mm" min="0.0" max="10000.0" start="0.5"/>
+      <Real unit="1/mm" min="0.0" max="10000.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="pid.L4.kp" valueReference="8" description="proportional gain Kp of the level&apos;s PID loop, activation per mm of error [0, 10000] 1/mm" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/mm" min="0.0" max="10000.0" start="0.5"/>
+      <Real unit="1/mm" min="0.0" max="10000.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="pid.L5.kp" valueReference="9" description="proportional gain Kp of the level&apos;s PID loop, activation per mm of error [0, 10000] 1/mm" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/mm" min="0.0" max="10000.0" start="0.5"/>
+      <Real unit="1/mm" min="0.0" max="10000.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="pid.L1.ki" valueReference="10" description="integral gain Ki of the level&apos;s PID loop, activation per mm.s of error integral [0, 10000] 1/(mm.s)" causality="parameter" variability="tunable" initial="exact">

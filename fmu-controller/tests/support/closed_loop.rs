@@ -30,6 +30,8 @@ pub struct LoopResult {
     pub activations: [f64; 10],
     /// Muscle forces at the end (N).
     pub forces_n: [f64; 10],
+    /// Node positions (X, Z) of L1..L5 at the end (mm).
+    pub nodes_mm: [[f64; 2]; 5],
     /// The plant's error if it failed.
     pub failure: Option<String>,
 }
@@ -87,6 +89,7 @@ pub fn run_perturbed(
         settle_time_s: Some(0.0),
         activations: [0.0; 10],
         forces_n: [0.0; 10],
+        nodes_mm: [[0.0; 2]; 5],
         failure: None,
     };
     // Tuning aid: CLOSED_LOOP_TRACE=n prints e and α every n steps.
@@ -141,5 +144,24 @@ pub fn run_perturbed(
     let out = plant.outputs(&state, &inputs);
     result.activations = inputs.activation;
     result.forces_n = std::array::from_fn(|m| out.muscles[m].force_n);
+    result.nodes_mm = std::array::from_fn(|l| [out.nodes[l].x_mm, out.nodes[l].z_mm]);
     result
+}
+
+/// Net lateral (Z) muscle force on each node L1..L5 (N): Σ over its two muscles of F·(Z_origin − Z)/length,
+/// for muscle forces `forces_n` (N) and node positions `nodes_mm` (X, Z in mm).
+pub fn net_lateral_force_n(
+    plant: &Plant,
+    forces_n: &[f64; 10],
+    nodes_mm: &[[f64; 2]; 5],
+) -> [f64; 5] {
+    std::array::from_fn(|level| {
+        (2 * level..2 * level + 2)
+            .map(|m| {
+                let [xo, zo] = plant.muscle_origin_mm(m);
+                let [x, z] = nodes_mm[level];
+                forces_n[m] * (zo - z) / ((xo - x).hypot(zo - z))
+            })
+            .sum()
+    })
 }
