@@ -1,0 +1,51 @@
+"""Finding and running the Rust `spine-cosim` binary, to compare the fmpy route with it."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[3]
+"""The repository root."""
+
+
+def spine_cosim_candidates() -> list[Path]:
+    """Where `spine-cosim` is looked for, in order: `$SPINE_COSIM`; then `release/` and `debug/` of
+    `$CARGO_TARGET_DIR` (when set) and of `<repo>/target`."""
+    candidates = []
+    if os.environ.get("SPINE_COSIM"):
+        candidates.append(Path(os.environ["SPINE_COSIM"]))
+    roots = [Path(os.environ["CARGO_TARGET_DIR"])] if os.environ.get("CARGO_TARGET_DIR") else []
+    roots.append(REPO / "target")
+    for root in roots:
+        candidates += [root / "release" / "spine-cosim", root / "debug" / "spine-cosim"]
+    return candidates
+
+
+def find_spine_cosim() -> Path | None:
+    """The first existing executable of `spine_cosim_candidates()`, or None. `$SPINE_COSIM`, when
+    set, is the only candidate that counts (a wrong path is not silently replaced)."""
+    if os.environ.get("SPINE_COSIM"):
+        path = Path(os.environ["SPINE_COSIM"])
+        return path if path.is_file() and os.access(path, os.X_OK) else None
+    return next((p for p in spine_cosim_candidates() if p.is_file() and os.access(p, os.X_OK)), None)
+
+
+def run_spine_cosim(binary: Path, args: list[str], timeout: float = 600.0) -> str:
+    """Runs `binary args...` from the repository root and returns its stdout; raises RuntimeError
+    with its stderr on a non-zero exit."""
+    done = subprocess.run(
+        [str(binary), *args], cwd=REPO, capture_output=True, text=True, timeout=timeout
+    )
+    if done.returncode != 0:
+        raise RuntimeError(
+            f"`{binary} {' '.join(args)}` exited with {done.returncode}: {done.stderr.strip()}"
+        )
+    return done.stdout
+
+
+def statics(binary: Path, case: int) -> dict:
+    """`spine-cosim statics --case N --json`, parsed."""
+    return json.loads(run_spine_cosim(binary, ["statics", "--case", str(case), "--json"]))
