@@ -19,10 +19,10 @@ const NF_LATERAL_TOLERANCE_N: f64 = 15.0;
 const H_S: f64 = 1e-3;
 const T_END_S: f64 = 20.0;
 
-/// Lumped vertebra mass (t) the neuro-fuzzy loop needs at a 1 ms exchange: 50 kg. With the plant's 1 kg
-/// the loop is sampled-data unstable (it holds at a 0.25 ms step); 10 kg holds this exchange order for
-/// η from 0.5 to 2 /s but not a Jacobi master's (one step more delay); 50 kg holds both for η from 0.5 to
-/// 2 /s. See README.md.
+/// Lumped vertebra mass (t) the neuro-fuzzy loop needs at a 1 ms exchange: 50 kg. With 1 kg the loop is
+/// sampled-data unstable (it holds at a 0.25 ms step); 10 kg, or the plant's default 1 kg plus the carried
+/// mass P/g, holds this exchange order but not a Jacobi master's (one step more delay); 50 kg holds both
+/// for η from 0.5 to 2 /s. See README.md.
 const NEURO_FUZZY_VERTEBRA_MASS_T: f64 = 5e-2;
 
 /// How closely a loop's steady state must match the plant's static inverse (N).
