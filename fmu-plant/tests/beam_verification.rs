@@ -57,6 +57,7 @@ fn small_deflection_cantilever_tip_matches_beam_theory() {
                 expected += p * l / kga;
             }
             let rel = (w - expected).abs() / expected;
+            eprintln!("{theory:?}, {k} el/seg: tip {w:e} mm vs {expected:e} mm, rel {rel:.1e}");
             // Issue 2: within 0.5 %. The interdependent interpolation is exact for a tip load.
             assert!(
                 rel < 0.005,
@@ -122,6 +123,7 @@ fn euler_buckling_load_from_lowest_tangent_eigenvalue() {
     }
     let p_cr = p1;
     let rel = (p_cr - p_euler).abs() / p_euler;
+    eprintln!("P_cr {p_cr} N vs π²EI/4L² = {p_euler} N, rel {rel:.1e}");
     // Issue 2: within 1 % of π²EI/4L².
     assert!(rel < 0.01, "P_cr {p_cr} N vs Euler {p_euler} N ({rel:e})");
 }
@@ -174,7 +176,10 @@ fn mattiasson_large_deflection_cantilever() {
         (5.0, 0.38763, 0.71379),
         (10.0, 0.55500, 0.81061),
     ];
-    // Our own elastica must agree with the published table (both to ~5 digits).
+    // Our own elastica must agree with the published table to 2e-4. (It gives u/L = 0.05643 at
+    // PL²/EI = 1 where the table we were given reads 0.05634, most likely a transposition of
+    // the last two digits: the FE result agrees with 0.05643 to 1e-5. The FE is compared with
+    // our own elastica.)
     for &(k, u, w) in &published {
         let (ue, we) = elastica_tip(k);
         assert!(
@@ -199,6 +204,7 @@ fn mattiasson_large_deflection_cantilever() {
         let (ue, we) = elastica_tip(k);
         let u_fe = -u[tip[0]] / l;
         let w_fe = u[tip[1]] / l;
+        eprintln!("PL²/EI = {k}: FE u/L {u_fe:.5} w/L {w_fe:.5}; elastica {ue:.5} {we:.5}");
         // Issue 2: within 1 %.
         assert!((u_fe - ue).abs() / ue < 0.01, "k={k}: u/L {u_fe} vs {ue}");
         assert!((w_fe - we).abs() / we < 0.01, "k={k}: w/L {w_fe} vs {we}");
