@@ -22,7 +22,7 @@ sys.path.insert(0, str(REPO / "harness" / "python"))
 
 from spine_fmpy.master import Experiment  # noqa: E402
 from spine_fmpy.results import read_csv, write_csv  # noqa: E402
-from spine_fmpy.rust import find_spine_cosim, run_spine_cosim, spine_cosim_candidates  # noqa: E402
+from spine_fmpy.rust import require_spine_cosim, run_spine_cosim  # noqa: E402
 from spine_fmpy.spine import run_case  # noqa: E402
 
 RELATIVE_TOLERANCE = 1e-9
@@ -34,14 +34,7 @@ CASE = 3
 @pytest.fixture(scope="module")
 def spine_cosim():
     """The spine-cosim binary (see spine_fmpy.rust.find_spine_cosim)."""
-    binary = find_spine_cosim()
-    if binary is None:
-        missing(
-            "spine-cosim not found (looked at "
-            + ", ".join(str(p) for p in spine_cosim_candidates())
-            + "): build it with `cargo build -p harness` or set SPINE_COSIM"
-        )
-    return binary
+    return require_spine_cosim(missing)
 
 
 def max_relative_difference(rows_a, rows_b) -> tuple[float, int, int]:

@@ -49,3 +49,15 @@ def run_spine_cosim(binary: Path, args: list[str], timeout: float = 600.0) -> st
 def statics(binary: Path, case: int) -> dict:
     """`spine-cosim statics --case N --json`, parsed."""
     return json.loads(run_spine_cosim(binary, ["statics", "--case", str(case), "--json"]))
+
+
+def require_spine_cosim(missing) -> Path:
+    """The binary, or `missing(reason)` (the test suite's skip-or-fail) naming where it looked."""
+    binary = find_spine_cosim()
+    if binary is None:
+        missing(
+            "spine-cosim not found (looked at "
+            + ", ".join(str(p) for p in spine_cosim_candidates())
+            + "): build it with `cargo build -p harness` or set SPINE_COSIM"
+        )
+    return binary
