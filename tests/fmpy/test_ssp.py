@@ -1,0 +1,97 @@
+"""The repository's SSP system (systems/spine.ssd, packed with the FMUs of dist/) run for 20 s at
+1 ms by fmpy's `fmpy.ssp.simulation.simulate_ssp` converges to the static inverse of
+`spine-cosim statics --case N` within 2 N per muscle. (test_master_ssp.py checks the file's schema
+and a 1 s run; this file checks the 20 s steady state.)
+
+What fmpy's SSP support does and does not do, and how the test copes:
+- It only has a Jacobi loop (every FMU steps on the connector values of the previous step), starts
+  every input at 0.0 (not at the connected output's initial value), accumulates time
+  (`time += step_size`) and labels each result row with the step's start time.
+- It ignores ParameterBindings (the .ssd has none): the case's loads (N), origin distance (mm) and
+  the vertebra mass (t) go in through `parameter_set`.
+- It records only the connectors of the .ssd: activations and node positions, not the plant's
+  muscle forces. The force difference is therefore taken as |Δα| × F/α, with F/α the statics' force
+  per unit activation (f_max·f_l at the static lengths, ≈ 880 N; the largest over the active
+  muscles, applied to all ten: the node positions, hence muscle lengths, agree to 0.05 mm).
+- 50 kg vertebrae: the neuro-fuzzy loop under a Jacobi coupling at 1 ms needs them (as in
+  test_master_ssp.py). Case 4 is where that loop reaches the statics; in case 3 it co-activates
+  (strict xfail, measured 51 N in spine-cosim's Jacobi run).
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+import zipfile
+from pathlib import Path
+from types import SimpleNamespace
+
+import pytest
+from conftest import REPO, fmu_path, missing
+
+from fmpy.ssp.simulation import simulate_ssp
+
+sys.path.insert(0, str(REPO / "harness" / "python"))
+
+from spine_fmpy.paper import MUSCLES, NODES, case_parameters  # noqa: E402
+from spine_fmpy.rust import require_spine_cosim, statics  # noqa: E402
+
+SSD = REPO / "systems" / "spine.ssd"
+STOP_S = 20.0
+STEP_S = 1e-3
+VERTEBRA_MASS_T = 0.05
+FORCE_TOLERANCE_N = 2.0
+"""Issue 7's steady-state tolerance per muscle force."""
+
+
+def pack(directory: Path) -> Path:
+    """systems/spine.ssd as SystemStructure.ssd with the FMUs under resources/."""
+    archive = directory / "spine.ssp"
+    with zipfile.ZipFile(archive, "w", zipfile.ZIP_DEFLATED) as zf:
+        zf.write(SSD, "SystemStructure.ssd")
+        for model_id in ("SpinePlant", "NeuroFuzzyController"):
+            zf.write(fmu_path(model_id), f"resources/{model_id}.fmu")
+    return archive
+
+
+@pytest.mark.parametrize(
+    "case",
+    [
+        4,
+        pytest.param(
+            3,
+            marks=pytest.mark.xfail(
+                strict=True,
+                raises=AssertionError,
+                reason="Jacobi co-activation of the neuro-fuzzy loop in case 3 (spine-cosim's Jacobi "
+                "run: 51 N from the statics; its Gauss-Seidel run 0.2 N); simulate_ssp has Jacobi only",
+            ),
+        ),
+    ],
+)
+def test_simulate_ssp_converges_to_the_statics(case, tmp_path):
+    if not SSD.is_file():
+        missing(f"{SSD} not found")
+    reference = statics(require_spine_cosim(missing), case)
+    values = dict(case_parameters(case), **{"mass.vertebra": VERTEBRA_MASS_T})
+    parameter_set = SimpleNamespace(parameters=[SimpleNamespace(name=f"plant.{k}", value=v) for k, v in values.items()])
+    started = time.perf_counter()
+    result = simulate_ssp(str(pack(tmp_path)), stop_time=STOP_S, step_size=STEP_S, parameter_set=parameter_set)
+    seconds = time.perf_counter() - started
+    assert len(result) == round(STOP_S / STEP_S)
+
+    targets = dict(zip(NODES, [10.0, 6.2, 3.0, 1.7, 0.4]))
+    position_errors = {n: abs(result[f"plant.node.{n}.z"][-1] - t) for n, t in targets.items()}
+    force_per_activation = max(m["force"] / m["activation"] for m in reference["muscles"] if m["activation"] > 1e-6)
+    force_errors = {
+        name: abs(result[f"plant.muscle.{name}.activation"][-1] - m["activation"]) * force_per_activation
+        for name, m in zip(MUSCLES, reference["muscles"])
+    }
+    print(
+        f"\nsimulate_ssp case {case}: {len(result)} steps in {seconds:.1f} s wall; "
+        f"max |dZ| {max(position_errors.values()):.4f} mm, max |dF| {max(force_errors.values()):.2f} N "
+        f"(F/alpha {force_per_activation:.1f} N)"
+    )
+    # 0.05 mm: the settle band of the issues.
+    assert max(position_errors.values()) < 0.05, position_errors
+    assert max(force_errors.values()) < FORCE_TOLERANCE_N, force_errors
