@@ -86,3 +86,43 @@ fn the_perturbation_applies_and_removes_the_extra_load_during_one_run() {
         500
     );
 }
+
+/// The whole reproduction into `SPINE_REPORT_OUT` (default: a temporary directory), with plant
+/// overrides from `SPINE_PLANT_PARAMS` (`name=value,name=value`). Prints the wall time.
+#[test]
+#[ignore = "needs the FMUs of `cargo xtask dist`; runs every experiment (minutes in debug)"]
+fn full_reproduction_writes_every_section() {
+    use harness::report::data::Reproduction;
+    let overrides: Vec<(String, String)> = std::env::var("SPINE_PLANT_PARAMS")
+        .unwrap_or_default()
+        .split(',')
+        .filter_map(|kv| {
+            kv.split_once('=')
+                .map(|(k, v)| (k.to_string(), v.to_string()))
+        })
+        .collect();
+    let s = CosimSettings {
+        plant_overrides: overrides,
+        ..Default::default()
+    };
+    let started = std::time::Instant::now();
+    let mut rep = Reproduction::default();
+    harness::report::run::run_statics(&mut rep);
+    harness::report::cosim::run_cosim(&mut rep, &paths(), &s);
+    rep.info.wall_time_s = Some(started.elapsed().as_secs_f64());
+    let tmp = tempfile::tempdir().unwrap();
+    let out = std::env::var_os("SPINE_REPORT_OUT")
+        .map_or_else(|| tmp.path().to_path_buf(), PathBuf::from);
+    let written = harness::report::write_report(&rep, &out).unwrap();
+    eprintln!(
+        "wall time {:.1} s; report {}",
+        started.elapsed().as_secs_f64(),
+        written.report.display()
+    );
+    for v in &written.verdicts {
+        eprintln!("{} {}: {}", v.status.as_str(), v.id, v.measured);
+    }
+    for f in &written.figures {
+        assert!(f.result.is_ok(), "{}: {:?}", f.spec.file, f.result);
+    }
+}

@@ -364,8 +364,12 @@ fn histories_section(o: &mut String, rep: &Reproduction, figures: &[FigureOutcom
                         r.stop_time_s,
                         r.max_abs_error_mm,
                         r.peak_abs_error_mm,
-                        r.time_to_converge_s
-                            .map_or("never".into(), |t| format!("{t:.2}")),
+                        if r.peak_abs_error_mm < paper::STEADY_ERROR_LIMIT_MM {
+                            "never above 0.2 mm".to_string()
+                        } else {
+                            r.time_to_converge_s
+                                .map_or("never".into(), |t| format!("{t:.2}"))
+                        },
                     );
                 }
                 None => {
@@ -515,6 +519,11 @@ fn perturbation_section(o: &mut String, rep: &Reproduction, figures: &[FigureOut
 fn uncontrolled_section(o: &mut String, rep: &Reproduction, figures: &[FigureOutcome]) {
     let _ = writeln!(o, "{}\n", SECTIONS[8]);
     figure_line(o, figures, FigureKind::Uncontrolled);
+    let _ = writeln!(
+        o,
+        "Cases 3, 4 and 5 have the same loads and differ only in the muscle origin distance D, which \
+         does nothing without muscle force: their uncontrolled runs coincide.\n"
+    );
     let _ = writeln!(
         o,
         "| case | outcome | time (s) | node | deflection (mm) |\n|---|---|---:|---|---:|"

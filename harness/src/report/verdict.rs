@@ -113,9 +113,13 @@ pub fn steady_error(rep: &Reproduction) -> Verdict {
                 let long_enough = run.stop_time_s >= paper::STEADY_TIME_S - 1e-9;
                 let pass = e < paper::STEADY_ERROR_LIMIT_MM && long_enough;
                 ok &= pass;
-                let conv = match run.time_to_converge_s {
-                    Some(t) => format!("below 0.2 mm from {t:.2} s"),
-                    None => "never below 0.2 mm".to_string(),
+                let conv = if run.peak_abs_error_mm < paper::STEADY_ERROR_LIMIT_MM {
+                    format!("never above 0.2 mm: peak {:.4} mm", run.peak_abs_error_mm)
+                } else {
+                    match run.time_to_converge_s {
+                        Some(t) => format!("below 0.2 mm from {t:.2} s"),
+                        None => "never below 0.2 mm".to_string(),
+                    }
                 };
                 details.push(format!(
                     "case {c}: max |e| = {e:.4} mm at t = {:.1} s ({conv}){}",
