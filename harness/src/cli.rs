@@ -5,6 +5,7 @@
 //! reach the user as one readable line on stderr and a non-zero exit code ([`finish`]).
 
 pub mod info;
+pub mod reproduce;
 pub mod run;
 pub mod statics;
 

@@ -26,6 +26,8 @@ enum Command {
     Run(cli::run::RunArgs),
     /// What an FMU declares, and whether its binary loads.
     Info(cli::info::InfoArgs),
+    /// Every experiment of the paper, then report.md, summary.json and the PNG figures.
+    Reproduce(cli::reproduce::ReproduceArgs),
 }
 
 fn main() -> ExitCode {
@@ -38,6 +40,7 @@ fn main() -> ExitCode {
         Command::Statics(args) => cli::statics::run(&args, &mut stdout),
         Command::Run(args) => cli::run::run(&args, &mut stdout),
         Command::Info(args) => cli::info::run(&args, &mut stdout),
+        Command::Reproduce(args) => cli::reproduce::run(&args, &mut stdout),
     };
     cli::finish(result)
 }

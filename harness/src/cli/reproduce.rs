@@ -1,0 +1,110 @@
+//! `spine-cosim reproduce`: every experiment of the paper, then `report.md`, `summary.json` and
+//! the figures in the output directory.
+//!
+//! Runs the analyses that need no FMU (statics of cases 1-5 with stability eigenvalues, mesh
+//! refinement and passive force of case 3), then, when the FMUs are in `--dist`, the
+//! co-simulations (cases 1-5 with both controllers, uncontrolled runs, the case-2 load sweep).
+//! Not yet wired: the Fig. 7 perturbation (the master has no input schedule); the report lists
+//! it as not run and its claim as FAIL.
+
+use std::io::Write;
+use std::path::PathBuf;
+use std::time::Instant;
+
+use anyhow::Context;
+use clap::Args;
+
+use crate::report::cosim::{CosimSettings, FmuPaths, run_cosim};
+use crate::report::data::Reproduction;
+use crate::report::{Status, run, write_report};
+
+/// Arguments of `spine-cosim reproduce`.
+#[derive(Args, Debug, Clone)]
+pub struct ReproduceArgs {
+    /// Output directory for report.md, summary.json and the PNG figures (created if missing).
+    #[arg(long, value_name = "DIR", default_value = "results")]
+    pub out: PathBuf,
+    /// Directory holding SpinePlant.fmu, NeuroFuzzyController.fmu and PidController.fmu
+    /// (`cargo xtask dist` writes them to dist/).
+    #[arg(long, value_name = "DIR", default_value = "dist")]
+    pub dist: PathBuf,
+    /// Stop time of every co-simulation, s (the paper: 20 s).
+    #[arg(long, value_name = "S", default_value_t = 20.0)]
+    pub stop: f64,
+    /// Communication step, s.
+    #[arg(long, value_name = "H", default_value_t = 0.001)]
+    pub step: f64,
+    /// A plant FMU parameter over its default for every co-simulation, e.g.
+    /// `--plant-param mass.vertebra=0.05` (repeatable; listed in the report's decisions).
+    #[arg(long = "plant-param", value_name = "NAME=VALUE", value_parser = parse_binding)]
+    pub plant_params: Vec<(String, String)>,
+}
+
+/// `NAME=VALUE` → (name, value).
+fn parse_binding(text: &str) -> Result<(String, String), String> {
+    match text.split_once('=') {
+        Some((n, v)) if !n.trim().is_empty() && !v.trim().is_empty() => {
+            Ok((n.trim().to_string(), v.trim().to_string()))
+        }
+        _ => Err(format!(
+            "`{text}` is not NAME=VALUE (e.g. mass.vertebra=0.05)"
+        )),
+    }
+}
+
+/// Runs every wired experiment, writes the report, and prints where it is and the verdicts.
+pub fn run(args: &ReproduceArgs, out: &mut dyn Write) -> anyhow::Result<()> {
+    let started = Instant::now();
+    let mut rep = Reproduction::default();
+    run::run_statics(&mut rep);
+    let paths = FmuPaths::in_dir(&args.dist);
+    let missing: Vec<String> = [&paths.plant, &paths.neuro_fuzzy, &paths.pid]
+        .iter()
+        .filter(|p| !p.is_file())
+        .map(|p| p.display().to_string())
+        .collect();
+    if missing.is_empty() {
+        let settings = CosimSettings {
+            stop_s: args.stop,
+            step_s: args.step,
+            plant_overrides: args.plant_params.clone(),
+            ..Default::default()
+        };
+        run_cosim(&mut rep, &paths, &settings);
+    } else {
+        rep.info.notes.push(format!(
+            "co-simulations not run: missing {} (run `cargo xtask dist`)",
+            missing.join(", ")
+        ));
+    }
+    rep.info.wall_time_s = Some(started.elapsed().as_secs_f64());
+    rep.info.notes.push(
+        "wall time covers the analyses and runs, not the figure rendering; the Fig. 7 \
+         perturbation is not wired into `reproduce` yet"
+            .into(),
+    );
+    let written = write_report(&rep, &args.out)
+        .with_context(|| format!("writing the report into {}", args.out.display()))?;
+    writeln!(out, "report:  {}", written.report.display())?;
+    writeln!(out, "summary: {}", written.summary.display())?;
+    for f in &written.figures {
+        match &f.result {
+            Ok(()) => writeln!(out, "figure:  {}", args.out.join(f.spec.file).display())?,
+            Err(e) => writeln!(out, "figure:  {} not drawn: {e}", f.spec.file)?,
+        }
+    }
+    for v in &written.verdicts {
+        writeln!(
+            out,
+            "{} {}: {}",
+            match v.status {
+                Status::Pass => "PASS",
+                Status::Fail => "FAIL",
+            },
+            v.id,
+            v.measured
+        )?;
+    }
+    writeln!(out, "wall time {:.1} s", started.elapsed().as_secs_f64())?;
+    Ok(())
+}
