@@ -1,6 +1,10 @@
 """Each controller FMU holds the SpinePlant FMU (case 1 of Table 1) when an independent importer (fmpy)
-couples them at a 1 ms step: the controller sees the plant's outputs of the current communication point
-(plant outputs -> controller inputs -> controller outputs -> plant inputs -> both step)."""
+couples them at a 1 ms step, in two exchange orders:
+
+- plant-first: plant outputs(t) -> controller inputs -> controller outputs (feed-through) -> plant inputs ->
+  both step (what a Gauss-Seidel master that steps the plant first does);
+- jacobi: both FMUs' outputs at t are read first, then every input is set, then both step (the controller's
+  output the plant gets was computed from the previous measurement: one step more delay)."""
 
 from __future__ import annotations
 
@@ -35,6 +39,7 @@ def instantiate(path, unzipped, name, parameters):
     return fmu, vr
 
 
+@pytest.mark.parametrize("order", ["plant-first", "jacobi"])
 @pytest.mark.parametrize(
     "controller, plant_parameters",
     [
@@ -44,7 +49,7 @@ def instantiate(path, unzipped, name, parameters):
         ("pid_controller_fmu", {}),
     ],
 )
-def test_controller_fmu_holds_case_1(request, spine_plant_fmu, controller, plant_parameters):
+def test_controller_fmu_holds_case_1(request, spine_plant_fmu, controller, plant_parameters, order):
     controller_fmu = request.getfixturevalue(controller)
     plant_dir = extract(str(spine_plant_fmu))
     ctrl_dir = extract(str(controller_fmu))
@@ -59,8 +64,13 @@ def test_controller_fmu_holds_case_1(request, spine_plant_fmu, controller, plant
         tail_error = 0.0
         for k in range(steps):
             t = k * STEP_S
-            ctrl.setReal(fed, plant.getReal(measured))
-            plant.setReal(activations_in, ctrl.getReal(activations_out))
+            if order == "jacobi":
+                z, alpha = plant.getReal(measured), ctrl.getReal(activations_out)
+                ctrl.setReal(fed, z)
+                plant.setReal(activations_in, alpha)
+            else:
+                ctrl.setReal(fed, plant.getReal(measured))
+                plant.setReal(activations_in, ctrl.getReal(activations_out))
             plant.doStep(currentCommunicationPoint=t, communicationStepSize=STEP_S)
             ctrl.doStep(currentCommunicationPoint=t, communicationStepSize=STEP_S)
             if k >= steps - 500:
