@@ -4,7 +4,7 @@
 pub mod cli;
 pub mod fmi;
 pub mod master;
+pub mod report;
 pub mod results;
 pub mod ssp;
 pub mod summary;
-pub mod report;
