@@ -78,6 +78,7 @@ fn main() {
             h,
             t_end,
             &extra,
+            support::Exchange::from_env(),
         );
         println!(
             "case {case}: t={:.3}s final max|e|={:.3e} mm last1s={:.3e} peak={:.3} settle={:?} fail={:?} ({:.1} s wall)",

@@ -8,7 +8,7 @@ mod support;
 use fmu_controller::names::TABLE2_TARGET_Z_MM;
 use fmu_controller::{NeuroFuzzyController, NeuroFuzzyParams, PidController, PidParams};
 use fmu_plant::PlantParams;
-use support::{SETTLE_BAND_MM, net_lateral_force_n, run};
+use support::{Exchange, SETTLE_BAND_MM, net_lateral_force_n, run, run_perturbed};
 
 /// Tolerance on the neuro-fuzzy loop's net lateral force per level against the static inverse (N).
 /// Measured ≤ 8.2 N; the gap grows with the co-activation (0.3 N in case 4, which has none; 8.2 N in
@@ -149,13 +149,14 @@ fn neuro_fuzzy_controller_rejects_the_paper_s_perturbation() {
             [0.0; 5]
         }
     };
-    let r = support::run_perturbed(
+    let r = run_perturbed(
         params,
         &mut controller,
         TABLE2_TARGET_Z_MM,
         H_S,
         T_END_S,
         &extra,
+        Exchange::PlantFirst,
     );
     eprintln!(
         "perturbed case 1: peak {:.3} mm, last 1 s {:.2e} mm, failure {:?}",
@@ -168,5 +169,53 @@ fn neuro_fuzzy_controller_rejects_the_paper_s_perturbation() {
         r.last_second_max_error_mm < SETTLE_BAND_MM,
         "last second {} mm",
         r.last_second_max_error_mm
+    );
+}
+
+/// The Jacobi exchange order (one step more delay in the controller's output) over 10 s: every case must
+/// settle within [`SETTLE_BAND_MM`] over the last second (measured: all settle within 2 s).
+fn check_jacobi(
+    make: &dyn Fn() -> Box<dyn fmu_controller::Controller>,
+    plant: &dyn Fn(u8) -> PlantParams,
+    name: &str,
+) {
+    let mut report = String::new();
+    let mut ok = true;
+    for case in 1..=5u8 {
+        let mut controller = make();
+        let r = run_perturbed(
+            plant(case),
+            controller.as_mut(),
+            TABLE2_TARGET_Z_MM,
+            H_S,
+            10.0,
+            &|_| [0.0; 5],
+            Exchange::Jacobi,
+        );
+        report += &format!(
+            "{name} (Jacobi) case {case}: last 1 s {:.2e} mm, peak {:.3} mm, settled at {:?} s, failure {:?}\n",
+            r.last_second_max_error_mm, r.peak_error_mm, r.settle_time_s, r.failure
+        );
+        ok &= r.failure.is_none() && r.last_second_max_error_mm < SETTLE_BAND_MM;
+    }
+    eprint!("{report}");
+    assert!(ok, "not every case settled in the Jacobi order:\n{report}");
+}
+
+#[test]
+fn both_controllers_hold_all_cases_in_the_jacobi_order() {
+    check_jacobi(
+        &|| Box::new(NeuroFuzzyController::new(NeuroFuzzyParams::default()).unwrap()),
+        &|case| PlantParams {
+            vertebra_mass_t: NEURO_FUZZY_VERTEBRA_MASS_T
+                .max(PlantParams::default().vertebra_mass_t),
+            ..PlantParams::case(case).unwrap()
+        },
+        "neuro-fuzzy",
+    );
+    check_jacobi(
+        &|| Box::new(PidController::new(PidParams::default()).unwrap()),
+        &|case| PlantParams::case(case).unwrap(),
+        "PID",
     );
 }

@@ -4,9 +4,10 @@
 //! the controller's output for them (direct feed-through: α(t_k) = Σ w(t_k) φ(e(t_k), ė(t_k))); then
 //! `plant.advance` over h with those activations held, and `controller.step` over h with the t_k
 //! measurement held. Both advance from the same t_k data (Jacobi-like); the controller output has no
-//! extra delay, as with a master that steps the plant first (Gauss-Seidel). `CLOSED_LOOP_DELAY=1` feeds
-//! the plant the output computed from the t_k-1 measurement instead, which is what a Jacobi master that
-//! reads every output after the step and then sets the inputs does with this feed-through controller.
+//! extra delay, as with a master that steps the plant first (Gauss-Seidel): [`Exchange::PlantFirst`].
+//! [`Exchange::Jacobi`] feeds the plant the output computed from the t_k-1 measurement instead, which is
+//! what a Jacobi master that reads every output after the step and then sets the inputs does with this
+//! feed-through controller.
 #![allow(dead_code)]
 
 use fmu_controller::Controller;
@@ -36,6 +37,26 @@ pub struct LoopResult {
     pub failure: Option<String>,
 }
 
+/// Which controller output the plant gets over [t_k, t_k+1] (see the module documentation).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Exchange {
+    /// The output for the t_k measurement (a master that steps the plant first).
+    PlantFirst,
+    /// The output for the t_k-1 measurement (a Jacobi master with this feed-through controller).
+    Jacobi,
+}
+
+impl Exchange {
+    /// `Jacobi` if the environment variable `CLOSED_LOOP_DELAY` is `1` (tuning aid), else `PlantFirst`.
+    pub fn from_env() -> Exchange {
+        if std::env::var("CLOSED_LOOP_DELAY").as_deref() == Ok("1") {
+            Exchange::Jacobi
+        } else {
+            Exchange::PlantFirst
+        }
+    }
+}
+
 /// Settle band of issue 4 (mm).
 pub const SETTLE_BAND_MM: f64 = 0.05;
 
@@ -56,7 +77,15 @@ pub fn run(
     h_s: f64,
     t_end_s: f64,
 ) -> LoopResult {
-    run_perturbed(params, controller, targets_mm, h_s, t_end_s, &|_| [0.0; 5])
+    run_perturbed(
+        params,
+        controller,
+        targets_mm,
+        h_s,
+        t_end_s,
+        &|_| [0.0; 5],
+        Exchange::PlantFirst,
+    )
 }
 
 /// As [`run`], with the plant's extra load input (N, −X, at L1..L5) set to `extra_load_n(t_k)` over each
@@ -68,6 +97,7 @@ pub fn run_perturbed(
     h_s: f64,
     t_end_s: f64,
     extra_load_n: &dyn Fn(f64) -> [f64; 5],
+    exchange: Exchange,
 ) -> LoopResult {
     let plant = Plant::new(params).expect("valid plant parameters");
     let mut state = plant.initial_state();
@@ -98,8 +128,7 @@ pub fn run_perturbed(
         .and_then(|v| v.parse().ok())
         .unwrap_or(0);
     let tail_from = steps.saturating_sub((1.0 / h_s).round() as usize);
-    // Tuning aid: CLOSED_LOOP_DELAY=1, see the module documentation.
-    let delayed = std::env::var("CLOSED_LOOP_DELAY").as_deref() == Ok("1");
+    let delayed = exchange == Exchange::Jacobi;
     let mut previous = measurement(&plant, &state, &inputs);
     for k in 0..steps {
         let m = measurement(&plant, &state, &inputs);
