@@ -417,6 +417,8 @@ fn summary_json_has_the_five_cases_in_the_architecture_schema() {
     assert_eq!(v["sweep"]["points"].as_array().unwrap().len(), 13);
     assert_eq!(v["perturbation"]["extra_load"], 100.0);
     assert_eq!(v["verdicts"].as_array().unwrap().len(), CLAIMS.len());
+    assert_eq!(v["verdicts"][0]["status"], "PASS");
+    assert_eq!(v["verdicts"][0]["id"], "steady_error");
     assert_eq!(v["missing"][0]["controller"], "PidController");
     assert_eq!(
         v["statics"][2]["static_inverse"]["source"],

@@ -423,7 +423,7 @@ pub fn fmu_decisions(path: &Path) -> Result<Vec<ModellingDecision>, RunFailure> 
         .iter()
         .filter(|v| v.causality == Causality::Parameter)
         .map(|v| ModellingDecision {
-            group: md.model_name.clone(),
+            group: format!("{} (FMU start value)", md.model_name),
             name: v.name.clone(),
             value: match &v.start {
                 Some(crate::fmi::Value::Real(x)) => decisions::format_number(*x),

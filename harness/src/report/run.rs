@@ -155,7 +155,7 @@ fn variation(
 /// The plant parameters of the default case 1 as modelling decisions (values straight from
 /// `PlantParams::default()`; the loads of the other cases are Table 1's).
 pub fn plant_decisions() -> Vec<ModellingDecision> {
-    decisions::from_params("plant", &PlantParams::default())
+    decisions::from_params("PlantParams (statics)", &PlantParams::default())
 }
 
 /// What one statics task produces.

@@ -23,8 +23,9 @@ pub const SWEEP_ACTIVE_FORCE_N: f64 = 1.0;
 /// exceed.
 pub const LINEAR_R2_MIN: f64 = 0.99;
 
-/// PASS or FAIL.
+/// PASS or FAIL (`"PASS"` / `"FAIL"` in JSON).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "UPPERCASE")]
 pub enum Status {
     /// The claim holds in our numbers.
     Pass,
