@@ -141,5 +141,6 @@ def test_two_instances_in_two_threads_match_one_alone(spine_plant_fmu, neuro_fuz
 
 @pytest.fixture(autouse=True)
 def _no_leftover_threads():
+    before = threading.active_count()
     yield
-    assert threading.active_count() == 1, "a test left threads running"
+    assert threading.active_count() == before, "a test left threads running"
