@@ -1,6 +1,7 @@
 """The repository's SSP system (systems/spine.ssd, packed with the FMUs of dist/) run for 20 s at
-1 ms by fmpy's `fmpy.ssp.simulation.simulate_ssp` converges to the static inverse of
-`spine-cosim statics --case N` within 2 N per muscle. (test_master_ssp.py checks the file's schema
+1 ms by fmpy's `fmpy.ssp.simulation.simulate_ssp` converges to the steady state of the same file
+in `spine-cosim run --system` and to the static inverse of `spine-cosim statics --case N`, within
+2 N per muscle. (test_master_ssp.py checks the file's schema
 and a 1 s run; this file checks the 20 s steady state.)
 
 What fmpy's SSP support does and does not do, and how the test copes:
@@ -20,6 +21,7 @@ What fmpy's SSP support does and does not do, and how the test copes:
 
 from __future__ import annotations
 
+import json
 import sys
 import time
 import zipfile
@@ -34,7 +36,7 @@ from fmpy.ssp.simulation import simulate_ssp
 sys.path.insert(0, str(REPO / "harness" / "python"))
 
 from spine_fmpy.paper import MUSCLES, NODES, case_parameters  # noqa: E402
-from spine_fmpy.rust import require_spine_cosim, statics  # noqa: E402
+from spine_fmpy.rust import require_spine_cosim, run_spine_cosim, statics  # noqa: E402
 
 SSD = REPO / "systems" / "spine.ssd"
 STOP_S = 20.0
@@ -72,11 +74,13 @@ def pack(directory: Path) -> Path:
 def test_simulate_ssp_converges_to_the_statics(case, tmp_path):
     if not SSD.is_file():
         missing(f"{SSD} not found")
-    reference = statics(require_spine_cosim(missing), case)
+    binary = require_spine_cosim(missing)
+    reference = statics(binary, case)
     values = dict(case_parameters(case), **{"mass.vertebra": VERTEBRA_MASS_T})
     parameter_set = SimpleNamespace(parameters=[SimpleNamespace(name=f"plant.{k}", value=v) for k, v in values.items()])
+    archive = pack(tmp_path)
     started = time.perf_counter()
-    result = simulate_ssp(str(pack(tmp_path)), stop_time=STOP_S, step_size=STEP_S, parameter_set=parameter_set)
+    result = simulate_ssp(str(archive), stop_time=STOP_S, step_size=STEP_S, parameter_set=parameter_set)
     seconds = time.perf_counter() - started
     assert len(result) == round(STOP_S / STEP_S)
 
@@ -87,11 +91,21 @@ def test_simulate_ssp_converges_to_the_statics(case, tmp_path):
         name: abs(result[f"plant.muscle.{name}.activation"][-1] - m["activation"]) * force_per_activation
         for name, m in zip(MUSCLES, reference["muscles"])
     }
+    # The same file in spine-cosim (its Jacobi has the same one-step delay; only the first step's
+    # inputs differ: fmpy starts them at 0.0): the same steady state within 2 N.
+    sets = [a for k, v in values.items() if k == "mass.vertebra" for a in ("--set", f"plant.{k}={v}")]
+    rust = json.loads(run_spine_cosim(binary, ["run", "--system", str(archive), "--case", str(case), "--json", *sets]))
+    rust_errors = {
+        m["name"]: abs(result[f"plant.muscle.{m['name']}.activation"][-1] - m["activation"]) * force_per_activation
+        for m in rust["muscles"]
+    }
     print(
+        f"\nsimulate_ssp vs spine-cosim run --system, case {case}: max |dF| {max(rust_errors.values()):.3g} N"
         f"\nsimulate_ssp case {case}: {len(result)} steps in {seconds:.1f} s wall; "
         f"max |dZ| {max(position_errors.values()):.4f} mm, max |dF| {max(force_errors.values()):.2f} N "
         f"(F/alpha {force_per_activation:.1f} N)"
     )
     # 0.05 mm: the settle band of the issues.
     assert max(position_errors.values()) < 0.05, position_errors
+    assert max(rust_errors.values()) < FORCE_TOLERANCE_N, rust_errors
     assert max(force_errors.values()) < FORCE_TOLERANCE_N, force_errors
