@@ -25,12 +25,22 @@ def spine_cosim_candidates() -> list[Path]:
 
 
 def find_spine_cosim() -> Path | None:
-    """The first existing executable of `spine_cosim_candidates()`, or None. `$SPINE_COSIM`, when
-    set, is the only candidate that counts (a wrong path is not silently replaced)."""
+    """`$SPINE_COSIM` when set (the only candidate then: a wrong path is not silently replaced;
+    None if it is not an executable file); else the most recently built of the existing
+    `release/` and `debug/` binaries of the first target directory that has one (so that a stale
+    release binary does not shadow the debug one `cargo test` just rebuilt); else None."""
+    def executable(p: Path) -> bool:
+        return p.is_file() and os.access(p, os.X_OK)
+
     if os.environ.get("SPINE_COSIM"):
         path = Path(os.environ["SPINE_COSIM"])
-        return path if path.is_file() and os.access(path, os.X_OK) else None
-    return next((p for p in spine_cosim_candidates() if p.is_file() and os.access(p, os.X_OK)), None)
+        return path if executable(path) else None
+    candidates = spine_cosim_candidates()
+    for release, debug in zip(candidates[0::2], candidates[1::2]):
+        found = [p for p in (release, debug) if executable(p)]
+        if found:
+            return max(found, key=lambda p: p.stat().st_mtime)
+    return None
 
 
 def run_spine_cosim(binary: Path, args: list[str], timeout: float = 600.0) -> str:
