@@ -6,6 +6,7 @@ mod dist;
 mod fmus;
 mod process;
 mod reproduce;
+mod spine_cosim;
 mod test_suite;
 mod venv;
 mod workspace;

@@ -11,7 +11,7 @@ use std::process::Command;
 use anyhow::{Context, Result, bail};
 use serde_json::Value;
 
-use crate::{dist, process, workspace};
+use crate::{dist, process, spine_cosim, workspace};
 
 /// The paper's experiments (issue 6) that the fallback report lists as not implemented.
 const EXPERIMENTS: &[&str] = &[
@@ -28,22 +28,12 @@ const EXPERIMENTS: &[&str] = &[
 /// Builds the FMUs and the CLI, runs the experiments, and prints where the report is.
 pub fn run() -> Result<()> {
     let report = dist::run(dist::Strictness::PerEntry)?;
-    let mut build = workspace::cargo();
-    build.args([
-        "build",
-        "--release",
-        "--package",
-        "harness",
-        "--bin",
-        "spine-cosim",
-    ]);
-    process::run(&mut build)?;
-    let cli = workspace::target_dir()?.join("release/spine-cosim");
+    let cli = spine_cosim::build()?;
     let results = workspace::root().join("results");
     std::fs::create_dir_all(&results).with_context(|| format!("creating {}", results.display()))?;
     let report_path = results.join("report.md");
 
-    if has_subcommand(&cli, "reproduce") {
+    if spine_cosim::has_subcommand(&cli, "reproduce") {
         let mut reproduce = Command::new(&cli);
         reproduce
             .current_dir(workspace::root())
@@ -56,8 +46,15 @@ pub fn run() -> Result<()> {
                 report_path.display()
             );
         }
+        let summary = results.join("summary.json");
+        if !summary.is_file() {
+            eprintln!(
+                "xtask: WARNING: `spine-cosim reproduce` wrote no {} (issue 6 asks for it)",
+                summary.display()
+            );
+        }
     } else {
-        let statics = if has_subcommand(&cli, "statics") {
+        let statics = if spine_cosim::has_subcommand(&cli, "statics") {
             Some(run_statics(&cli, &results)?)
         } else {
             None
@@ -71,14 +68,6 @@ pub fn run() -> Result<()> {
     }
     println!("xtask: report written to {}", report_path.display());
     Ok(())
-}
-
-/// Whether `cli <name> --help` succeeds (clap answers 0 for a subcommand it knows).
-fn has_subcommand(cli: &Path, name: &str) -> bool {
-    Command::new(cli)
-        .args([name, "--help"])
-        .output()
-        .is_ok_and(|o| o.status.success())
 }
 
 /// Runs the static inverse of cases 1..5, keeps each JSON under `results/`, and returns them.

@@ -1,13 +1,13 @@
 //! `cargo xtask test`: every check CI runs, in order, with a summary naming any failed stage.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::{Result, bail};
 
 use crate::process::{self, TestCounts};
 use crate::venv::{self, Venv};
-use crate::{dist, workspace};
+use crate::{dist, spine_cosim, workspace};
 
 /// How a stage ended.
 enum Outcome {
@@ -83,47 +83,64 @@ pub fn run() -> Result<()> {
         Ok(note)
     }));
 
-    let needs = |venv: &Option<Venv>| -> Option<String> {
-        let mut missing = Vec::new();
-        if venv.is_none() {
-            missing.push("venv");
-        }
-        if !dist_ok {
-            missing.push("dist");
-        }
-        (!missing.is_empty()).then(|| format!("needs {}", missing.join(" and ")))
-    };
+    let mut spine_cosim_binary: Option<PathBuf> = None;
+    stages.push(timed("spine-cosim", || {
+        let binary = spine_cosim::build()?;
+        let note = format!("release build, SPINE_COSIM={}", workspace::display(&binary));
+        spine_cosim_binary = Some(binary);
+        Ok(note)
+    }));
 
-    match (needs(&venv), &venv) {
-        (None, Some(venv)) => stages.push(timed("cargo test", || {
+    // What the tests need: every earlier stage that produces something they use.
+    let mut lacking = Vec::new();
+    if venv.is_none() {
+        lacking.push("venv");
+    }
+    if !dist_ok {
+        lacking.push("dist");
+    }
+    if spine_cosim_binary.is_none() {
+        lacking.push("spine-cosim");
+    }
+    let env = match (venv, spine_cosim_binary) {
+        (Some(venv), Some(spine_cosim)) if lacking.is_empty() => {
+            Some(TestEnv { venv, spine_cosim })
+        }
+        _ => None,
+    };
+    let reason = format!("needs {}", lacking.join(" and "));
+
+    match &env {
+        Some(env) => stages.push(timed("cargo test", || {
             let mut test = workspace::cargo();
-            test.args(["test", "--workspace"]);
-            set_test_env(&mut test, venv);
+            // --no-fail-fast: every failing test binary is reported, not only the first.
+            test.args(["test", "--workspace", "--no-fail-fast"]);
+            env.apply(&mut test);
             let (status, found) = process::run_scanning(&mut test)?;
             counts.add(found.counts);
             if !status.success() {
                 bail!(
-                    "`cargo test --workspace` failed ({status}); failed tests: {}; diagnostics in: {}",
+                    "`cargo test --workspace --no-fail-fast` failed ({status}); failed tests: {}; diagnostics in: {}",
                     list_owned(&found.failed_tests),
                     list_owned(&found.diagnostic_files)
                 );
             }
             Ok(describe_counts(found.counts))
         })),
-        (reason, _) => stages.push(not_run("cargo test", reason)),
+        None => stages.push(not_run("cargo test", &reason)),
     }
 
-    match (needs(&venv), &venv) {
-        (None, Some(venv)) => stages.push(timed("pytest", || {
+    match &env {
+        Some(env) => stages.push(timed("pytest", || {
             let suite = workspace::root().join("tests/fmpy");
             if count_test_files(&suite)? == 0 {
                 bail!("no test_*.py in {}", workspace::display(&suite));
             }
-            let mut pytest = std::process::Command::new(&venv.python);
+            let mut pytest = std::process::Command::new(&env.venv.python);
             pytest
                 .current_dir(workspace::root())
                 .args(["-m", "pytest", "tests/fmpy", "-ra"]);
-            set_test_env(&mut pytest, venv);
+            env.apply(&mut pytest);
             let (status, found) = process::run_scanning(&mut pytest)?;
             counts.add(found.counts);
             match status.code() {
@@ -135,7 +152,7 @@ pub fn run() -> Result<()> {
                 ),
             }
         })),
-        (reason, _) => stages.push(not_run("pytest", reason)),
+        None => stages.push(not_run("pytest", &reason)),
     }
 
     print_summary(
@@ -156,14 +173,23 @@ pub fn run() -> Result<()> {
     }
 }
 
-/// The environment of the Rust and Python tests: Python tooling and packaged FMUs are required
-/// (tests fail rather than skip), and where to find them.
-fn set_test_env(command: &mut std::process::Command, venv: &Venv) {
-    command
-        .env("SPINE_REQUIRE_PYTHON", "1")
-        .env("SPINE_VENV", &venv.dir)
-        .env("FMI2_HEADERS_DIR", &venv.fmi2_headers)
-        .env("SPINE_DIST", dist::dist_dir());
+/// What the Rust and Python tests are given.
+struct TestEnv {
+    venv: Venv,
+    spine_cosim: PathBuf,
+}
+
+impl TestEnv {
+    /// The tests' environment: Python tooling and packaged FMUs are required (tests fail rather
+    /// than skip), and where to find them and the release `spine-cosim`.
+    fn apply(&self, command: &mut std::process::Command) {
+        command
+            .env("SPINE_REQUIRE_PYTHON", "1")
+            .env("SPINE_VENV", &self.venv.dir)
+            .env("FMI2_HEADERS_DIR", &self.venv.fmi2_headers)
+            .env("SPINE_DIST", dist::dist_dir())
+            .env("SPINE_COSIM", &self.spine_cosim);
+    }
 }
 
 fn timed(name: &'static str, body: impl FnOnce() -> Result<String>) -> Stage {
@@ -183,12 +209,11 @@ fn timed(name: &'static str, body: impl FnOnce() -> Result<String>) -> Stage {
     }
 }
 
-fn not_run(name: &'static str, reason: Option<String>) -> Stage {
-    let reason = reason.unwrap_or_else(|| "a stage it needs failed".into());
+fn not_run(name: &'static str, reason: &str) -> Stage {
     println!("\nxtask: ===== stage {name}: not run ({reason}) =====");
     Stage {
         name,
-        outcome: Outcome::NotRun(reason),
+        outcome: Outcome::NotRun(reason.to_string()),
         seconds: 0.0,
     }
 }
