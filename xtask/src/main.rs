@@ -21,7 +21,8 @@ commands:
                     (--strict: an FMU whose modelDescription or documentation is missing is an error
                     instead of a loudly skipped entry)
   reproduce         dist + release spine-cosim, run the paper's experiments, write results/report.md
-  test              fmt check, clippy -D warnings, Python venv, dist, cargo test, pytest (what CI runs)
+  test              fmt check, clippy -D warnings, Python venv, dist, release spine-cosim,
+                    cargo test, pytest (what CI runs)
   help              this text";
 
 fn main() -> ExitCode {

@@ -40,7 +40,7 @@ pub struct TestCounts {
     pub passed: u64,
     /// Tests that failed (pytest's errors included).
     pub failed: u64,
-    /// Tests ignored (cargo) or skipped (pytest).
+    /// Tests ignored (cargo), or skipped or expected to fail (pytest's xfailed).
     pub skipped: u64,
 }
 
@@ -75,9 +75,9 @@ impl TestCounts {
                 continue;
             };
             let slot = match pair[1] {
-                "passed" => &mut counts.passed,
+                "passed" | "xpassed" => &mut counts.passed,
                 "failed" | "error" | "errors" => &mut counts.failed,
-                "ignored" | "skipped" => &mut counts.skipped,
+                "ignored" | "skipped" | "xfailed" => &mut counts.skipped,
                 _ => continue,
             };
             *slot += n;
@@ -192,7 +192,8 @@ mod tests {
 
     #[test]
     fn parses_pytest_closing_line() {
-        let line = "=========== 1 failed, 7 passed, 2 skipped, 1 error in 3.20s ===========";
+        let line =
+            "=========== 1 failed, 7 passed, 1 skipped, 1 xfailed, 1 error in 3.20s ===========";
         assert_eq!(
             TestCounts::from_line(line),
             Some(TestCounts {

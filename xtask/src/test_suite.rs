@@ -22,7 +22,8 @@ struct Stage {
     seconds: f64,
 }
 
-/// Runs fmt check, clippy, venv, dist, cargo test and pytest; fails naming every failed stage.
+/// Runs fmt check, clippy, venv, dist, the release spine-cosim, cargo test and pytest, in that
+/// order; a stage whose inputs failed is not run; fails naming every stage that did not pass.
 pub fn run() -> Result<()> {
     let started = Instant::now();
     let mut stages = Vec::new();
