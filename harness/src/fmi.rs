@@ -23,9 +23,9 @@ pub mod model_description;
 mod status;
 pub(crate) mod xml;
 
+pub use binary::preload_global;
 pub use error::{FmiError, InvalidAttribute};
 pub(crate) use fmu::FmuInner;
-pub use binary::preload_global;
 pub use fmu::{Fmu, PLATFORM, file_uri};
 pub use instance::{FmuState, Instance};
 pub use logger::{CollectingSink, LogMessage, LogSink, NullSink, StderrSink};

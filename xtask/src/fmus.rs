@@ -27,21 +27,21 @@ pub const FMUS: &[FmuSpec] = &[
         package: "spine-plant-fmu",
         lib_file: "libspine_plant_fmu.so",
         crate_dir: "fmu-plant/fmu",
-        required: false,
+        required: true,
     },
     FmuSpec {
         id: "NeuroFuzzyController",
         package: "neuro-fuzzy-controller-fmu",
         lib_file: "libneuro_fuzzy_controller_fmu.so",
         crate_dir: "fmu-controller/fmu",
-        required: false,
+        required: true,
     },
     FmuSpec {
         id: "PidController",
         package: "pid-controller-fmu",
         lib_file: "libpid_controller_fmu.so",
         crate_dir: "fmu-pid",
-        required: false,
+        required: true,
     },
 ];
 
