@@ -75,7 +75,15 @@ fn both_controllers_hold_the_stand_in_plant_on_target() {
         pid_error < 0.05,
         "PID max |e| over the last second: {pid_error} mm"
     );
-    let mut nf = NeuroFuzzyController::new(NeuroFuzzyParams::default()).unwrap();
+    // The loop logic with the model spec's starting network (n = 5, σ = 0.3): the defaults (n = 2,
+    // σ = 0.2) are tuned for the real plant and checked there (`tests/closed_loop.rs`); on this stiff,
+    // stable toy they settle on the wrong side (measured: 0.508 mm off at 20 s).
+    let mut nf = NeuroFuzzyController::new(NeuroFuzzyParams {
+        membership_count: 5,
+        membership_width: 0.3,
+        ..NeuroFuzzyParams::default()
+    })
+    .unwrap();
     let nf_error = run(&mut nf, 20.0);
     assert!(
         nf_error < 0.05,

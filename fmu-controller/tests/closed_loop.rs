@@ -1,147 +1,155 @@
-//! Both controller cores hold all five load cases of Table 1 in a closed loop with the plant core
-//! (1 ms communication step, 20 s): max |e| < 0.05 mm over the last second (issue 4), and the steady
-//! muscle forces are the plant's static inverse.
+//! Both controller cores hold all five load cases of Table 1 in a closed loop with the plant core, with
+//! every default (1 ms communication step, 20 s, both exchange orders): max |e| < 0.05 mm at the end
+//! (issue 4), and the steady muscle forces are the plant's static inverse. Also the paper's Fig. 7
+//! perturbation. The defaults come from `examples/search_defaults.rs` (see README.md).
 
 #[path = "support/closed_loop.rs"]
 mod support;
 
 use fmu_controller::names::TABLE2_TARGET_Z_MM;
-use fmu_controller::{NeuroFuzzyController, NeuroFuzzyParams, PidController, PidParams};
+use fmu_controller::{
+    Controller, NeuroFuzzyController, NeuroFuzzyParams, PidController, PidParams,
+};
 use fmu_plant::PlantParams;
-use support::{Exchange, SETTLE_BAND_MM, net_lateral_force_n, run, run_perturbed};
-
-/// Tolerance on the neuro-fuzzy loop's net lateral force per level against the static inverse (N).
-/// Measured ≤ 8.2 N; the gap grows with the co-activation (0.3 N in case 4, which has none; 8.2 N in
-/// case 5, which co-activates most), whose extra compression the lateral balance feels through the
-/// deflected geometry.
-const NF_LATERAL_TOLERANCE_N: f64 = 15.0;
+use support::{Exchange, LoopResult, SETTLE_BAND_MM, net_lateral_force_n, run_perturbed};
 
 const H_S: f64 = 1e-3;
 const T_END_S: f64 = 20.0;
 
-/// Lumped vertebra mass (t) the neuro-fuzzy loop needs at a 1 ms exchange: 50 kg. With 1 kg the loop is
-/// sampled-data unstable (it holds at a 0.25 ms step); 10 kg, or the plant's default 1 kg plus the carried
-/// mass P/g, holds this exchange order but not a Jacobi master's (one step more delay); 50 kg holds both
-/// for η from 0.5 to 2 /s. See README.md.
-const NEURO_FUZZY_VERTEBRA_MASS_T: f64 = 5e-2;
+/// Co-activation threshold of issue 5 (1): a level co-activates if both its activations exceed it.
+const COACTIVATION: f64 = 1e-3;
 
-/// How closely a loop's steady state must match the plant's static inverse (N).
-struct InverseTolerance {
-    /// On each muscle force: only meaningful for a controller that never co-activates.
-    force_n: f64,
-    /// On each level's net lateral muscle force (the statics fix it whatever the split between the two
-    /// muscles of a level).
-    net_lateral_n: f64,
+/// Force tolerance of issue 5 against the static inverse, per muscle (N).
+const FORCE_TOLERANCE_N: f64 = 2.0;
+
+/// What one closed-loop run is compared with.
+struct Steady {
+    /// The run.
+    r: LoopResult,
+    /// max over muscles of |F − F_static_inverse| (N).
+    force_gap_n: f64,
+    /// max over levels of the net lateral force gap (N).
+    lateral_gap_n: f64,
+    /// max over levels of min(α_left, α_right) (1).
+    coactivation: f64,
 }
 
-/// Runs all five cases; each must settle (last second within [`SETTLE_BAND_MM`]) and end at the plant's
-/// static inverse within `tolerance` (the model spec: the control-based steady state must equal it,
-/// whatever the tuning).
+fn run_case(controller: &mut dyn Controller, case: u8, exchange: Exchange) -> Steady {
+    let params = PlantParams::case(case).unwrap();
+    let r = run_perturbed(
+        params.clone(),
+        controller,
+        TABLE2_TARGET_Z_MM,
+        H_S,
+        T_END_S,
+        &|_| [0.0; 5],
+        exchange,
+    );
+    let plant = fmu_plant::Plant::new(params).unwrap();
+    let inverse = fmu_plant::statics::static_inverse(&plant).expect("static inverse");
+    let force_gap_n = (0..10)
+        .map(|m| (r.forces_n[m] - inverse.muscle_force_n[m]).abs())
+        .fold(0.0, f64::max);
+    let inverse_nodes =
+        std::array::from_fn(|l| [inverse.outputs.nodes[l].x_mm, inverse.outputs.nodes[l].z_mm]);
+    let lateral = net_lateral_force_n(&plant, &r.forces_n, &r.nodes_mm);
+    let lateral_inverse = net_lateral_force_n(&plant, &inverse.muscle_force_n, &inverse_nodes);
+    let lateral_gap_n = (0..5)
+        .map(|l| (lateral[l] - lateral_inverse[l]).abs())
+        .fold(0.0, f64::max);
+    let coactivation = (0..5)
+        .map(|l| r.activations[2 * l].min(r.activations[2 * l + 1]))
+        .fold(0.0, f64::max);
+    Steady {
+        r,
+        force_gap_n,
+        lateral_gap_n,
+        coactivation,
+    }
+}
+
+fn describe(name: &str, case: u8, exchange: Exchange, s: &Steady) -> String {
+    let steady: Vec<String> = (0..10)
+        .map(|m| {
+            format!(
+                "{} {:.4} ({:.1} N)",
+                fmu_controller::names::MUSCLE_NAMES[m],
+                s.r.activations[m],
+                s.r.forces_n[m]
+            )
+        })
+        .collect();
+    format!(
+        "{name} {exchange:?} case {case}: t = {:.3} s, max|e| at end {:.2e} mm, last 1 s {:.2e} mm, peak {:.3} mm, \
+         settled at {:?} s, failure {:?}; max |F - F_inverse| {:.3} N, net lateral gap {:.3} N, co-activation {:.2e}\n  {}\n",
+        s.r.time_s,
+        s.r.final_max_error_mm,
+        s.r.last_second_max_error_mm,
+        s.r.peak_error_mm,
+        s.r.settle_time_s,
+        s.r.failure,
+        s.force_gap_n,
+        s.lateral_gap_n,
+        s.coactivation,
+        steady.join(", ")
+    )
+}
+
+/// Runs all five cases in both exchange orders with `make`'s controller and the plant defaults; each run
+/// must hold (no failure, max |e| < [`SETTLE_BAND_MM`] at the end and over the last second) and pass
+/// `criterion`.
 fn check_all_cases(
-    make: &dyn Fn() -> Box<dyn fmu_controller::Controller>,
-    plant: &dyn Fn(u8) -> PlantParams,
-    tolerance: InverseTolerance,
+    make: &dyn Fn() -> Box<dyn Controller>,
     name: &str,
+    criterion: &dyn Fn(&Steady) -> bool,
 ) {
     let mut report = String::new();
     let mut ok = true;
-    for case in 1..=5u8 {
-        let mut controller = make();
-        let r = run(
-            plant(case),
-            controller.as_mut(),
-            TABLE2_TARGET_Z_MM,
-            H_S,
-            T_END_S,
-        );
-        report += &format!(
-            "{name} case {case}: t = {:.3} s, max|e| final {:.2e} mm, last 1 s {:.2e} mm, peak {:.3} mm, settled at {:?} s, failure {:?}\n",
-            r.time_s,
-            r.final_max_error_mm,
-            r.last_second_max_error_mm,
-            r.peak_error_mm,
-            r.settle_time_s,
-            r.failure
-        );
-        let plant = fmu_plant::Plant::new(plant(case)).unwrap();
-        let inverse = fmu_plant::statics::static_inverse(&plant).expect("static inverse");
-        let force_gap = (0..10)
-            .map(|m| (r.forces_n[m] - inverse.muscle_force_n[m]).abs())
-            .fold(0.0, f64::max);
-        let inverse_nodes =
-            std::array::from_fn(|l| [inverse.outputs.nodes[l].x_mm, inverse.outputs.nodes[l].z_mm]);
-        let lateral = net_lateral_force_n(&plant, &r.forces_n, &r.nodes_mm);
-        let lateral_inverse = net_lateral_force_n(&plant, &inverse.muscle_force_n, &inverse_nodes);
-        let lateral_gap = (0..5)
-            .map(|l| (lateral[l] - lateral_inverse[l]).abs())
-            .fold(0.0, f64::max);
-        report += &format!(
-            "  max |F - F_static_inverse| = {force_gap:.3e} N, max net lateral gap = {lateral_gap:.3e} N\n"
-        );
-        ok &= force_gap <= tolerance.force_n && lateral_gap <= tolerance.net_lateral_n;
-        let steady: Vec<String> = (0..10)
-            .map(|m| {
-                format!(
-                    "{} {:.4} ({:.1} N)",
-                    fmu_controller::names::MUSCLE_NAMES[m],
-                    r.activations[m],
-                    r.forces_n[m]
-                )
-            })
-            .collect();
-        report += &format!("  steady: {}\n", steady.join(", "));
-        ok &= r.failure.is_none() && r.last_second_max_error_mm < SETTLE_BAND_MM;
+    for exchange in [Exchange::PlantFirst, Exchange::Jacobi] {
+        for case in 1..=5u8 {
+            let mut controller = make();
+            let s = run_case(controller.as_mut(), case, exchange);
+            report += &describe(name, case, exchange, &s);
+            ok &= s.r.failure.is_none()
+                && s.r.final_max_error_mm < SETTLE_BAND_MM
+                && s.r.last_second_max_error_mm < SETTLE_BAND_MM
+                && criterion(&s);
+        }
     }
     eprint!("{report}");
-    assert!(
-        ok,
-        "not every case settled within {SETTLE_BAND_MM} mm:\n{report}"
-    );
+    assert!(ok, "{name}: not every case met the criteria:\n{report}");
+}
+
+fn neuro_fuzzy() -> Box<dyn Controller> {
+    Box::new(NeuroFuzzyController::new(NeuroFuzzyParams::default()).unwrap())
+}
+
+fn pid() -> Box<dyn Controller> {
+    Box::new(PidController::new(PidParams::default()).unwrap())
 }
 
 #[test]
-fn neuro_fuzzy_controller_holds_all_five_cases() {
-    check_all_cases(
-        &|| Box::new(NeuroFuzzyController::new(NeuroFuzzyParams::default()).unwrap()),
-        &|case| PlantParams {
-            vertebra_mass_t: NEURO_FUZZY_VERTEBRA_MASS_T
-                .max(PlantParams::default().vertebra_mass_t),
-            ..PlantParams::case(case).unwrap()
-        },
-        // The network co-activates (weights learned on rules of the transient unlearn only as fast as
-        // those rules fire on target, see README), so single forces may differ from the inverse by tens
-        // of N; the net lateral force per level must still match.
-        InverseTolerance {
-            force_n: f64::INFINITY,
-            net_lateral_n: NF_LATERAL_TOLERANCE_N,
-        },
-        "neuro-fuzzy",
-    );
+fn neuro_fuzzy_controller_holds_all_five_cases_in_both_orders_at_the_static_inverse() {
+    // Issue 5's steady-state criterion. Measured with the defaults (both orders): max |e| at 20 s
+    // ≤ 2.7e-3 mm, co-activation ≤ 1.1e-4, every muscle force within 0.56 N of the static inverse.
+    check_all_cases(&neuro_fuzzy, "neuro-fuzzy", &|s| {
+        s.coactivation <= COACTIVATION && s.force_gap_n <= FORCE_TOLERANCE_N
+    });
 }
 
 #[test]
-fn pid_controller_holds_all_five_cases() {
-    // The PID defaults hold with the plant's own defaults (and with 10 and 20 kg vertebrae, measured).
-    check_all_cases(
-        &|| Box::new(PidController::new(PidParams::default()).unwrap()),
-        &|case| PlantParams::case(case).unwrap(),
-        // Measured gaps ≤ 1e-6 N: the PID's integrators leave |e| ~ 1e-9 mm, and it never co-activates.
-        InverseTolerance {
-            force_n: 1e-4,
-            net_lateral_n: 1e-4,
-        },
-        "PID",
-    );
+fn pid_controller_holds_all_five_cases_in_both_orders_at_the_static_inverse() {
+    // Measured: max |e| at 20 s ≤ 4.3e-10 mm, force gaps ≤ 1e-6 N: the PID's integrators leave
+    // |e| ~ 1e-10 mm, and it never co-activates (by construction).
+    check_all_cases(&pid, "PID", &|s| {
+        s.coactivation == 0.0 && s.force_gap_n <= 1e-4 && s.lateral_gap_n <= 1e-4
+    });
 }
 
-#[test]
-fn neuro_fuzzy_controller_rejects_the_paper_s_perturbation() {
-    // Paper Fig. 7: +100 N at L1 for 0.5 s on top of case 1, here from t = 10 s (settled since ~2 s).
-    let mut controller = NeuroFuzzyController::new(NeuroFuzzyParams::default()).unwrap();
-    let params = PlantParams {
-        vertebra_mass_t: NEURO_FUZZY_VERTEBRA_MASS_T.max(PlantParams::default().vertebra_mass_t),
-        ..PlantParams::case(1).unwrap()
-    };
+/// Paper Fig. 7: +100 N at L1 for 0.5 s on top of case 1, from t = 10 s (settled since ~2 s): |e| must
+/// stay below 2 mm (the paper's learning band) and return within [`SETTLE_BAND_MM`] by 20 s.
+fn check_perturbation(make: &dyn Fn() -> Box<dyn Controller>, name: &str, exchange: Exchange) {
+    let mut controller = make();
     let extra = |t: f64| {
         if (10.0..10.5).contains(&t) {
             [100.0, 0.0, 0.0, 0.0, 0.0]
@@ -150,72 +158,37 @@ fn neuro_fuzzy_controller_rejects_the_paper_s_perturbation() {
         }
     };
     let r = run_perturbed(
-        params,
-        &mut controller,
+        PlantParams::case(1).unwrap(),
+        controller.as_mut(),
         TABLE2_TARGET_Z_MM,
         H_S,
         T_END_S,
         &extra,
-        Exchange::PlantFirst,
+        exchange,
     );
     eprintln!(
-        "perturbed case 1: peak {:.3} mm, last 1 s {:.2e} mm, failure {:?}",
-        r.peak_error_mm, r.last_second_max_error_mm, r.failure
+        "{name} {exchange:?} perturbed case 1: peak {:.3} mm, at end {:.2e} mm, last 1 s {:.2e} mm, failure {:?}",
+        r.peak_error_mm, r.final_max_error_mm, r.last_second_max_error_mm, r.failure
     );
-    assert!(r.failure.is_none(), "{:?}", r.failure);
-    // measured peak over the run 0.102 mm (0.086 mm without the perturbation, from the load ramp)
-    assert!(r.peak_error_mm < 0.2, "peak |e| {} mm", r.peak_error_mm);
+    assert!(r.failure.is_none(), "{name}: {:?}", r.failure);
+    assert!(
+        r.peak_error_mm < 2.0,
+        "{name}: peak |e| {} mm",
+        r.peak_error_mm
+    );
     assert!(
         r.last_second_max_error_mm < SETTLE_BAND_MM,
-        "last second {} mm",
+        "{name}: last second {} mm",
         r.last_second_max_error_mm
     );
 }
 
-/// The Jacobi exchange order (one step more delay in the controller's output) over 10 s: every case must
-/// settle within [`SETTLE_BAND_MM`] over the last second (measured: all settle within 2 s).
-fn check_jacobi(
-    make: &dyn Fn() -> Box<dyn fmu_controller::Controller>,
-    plant: &dyn Fn(u8) -> PlantParams,
-    name: &str,
-) {
-    let mut report = String::new();
-    let mut ok = true;
-    for case in 1..=5u8 {
-        let mut controller = make();
-        let r = run_perturbed(
-            plant(case),
-            controller.as_mut(),
-            TABLE2_TARGET_Z_MM,
-            H_S,
-            10.0,
-            &|_| [0.0; 5],
-            Exchange::Jacobi,
-        );
-        report += &format!(
-            "{name} (Jacobi) case {case}: last 1 s {:.2e} mm, peak {:.3} mm, settled at {:?} s, failure {:?}\n",
-            r.last_second_max_error_mm, r.peak_error_mm, r.settle_time_s, r.failure
-        );
-        ok &= r.failure.is_none() && r.last_second_max_error_mm < SETTLE_BAND_MM;
-    }
-    eprint!("{report}");
-    assert!(ok, "not every case settled in the Jacobi order:\n{report}");
-}
-
 #[test]
-fn both_controllers_hold_all_cases_in_the_jacobi_order() {
-    check_jacobi(
-        &|| Box::new(NeuroFuzzyController::new(NeuroFuzzyParams::default()).unwrap()),
-        &|case| PlantParams {
-            vertebra_mass_t: NEURO_FUZZY_VERTEBRA_MASS_T
-                .max(PlantParams::default().vertebra_mass_t),
-            ..PlantParams::case(case).unwrap()
-        },
-        "neuro-fuzzy",
-    );
-    check_jacobi(
-        &|| Box::new(PidController::new(PidParams::default()).unwrap()),
-        &|case| PlantParams::case(case).unwrap(),
-        "PID",
-    );
+fn both_controllers_reject_the_paper_s_perturbation_in_both_orders() {
+    // Measured peaks over the run: neuro-fuzzy 0.086 mm (from the load ramp; the perturbation stays
+    // below it), PID 0.347 mm.
+    for exchange in [Exchange::PlantFirst, Exchange::Jacobi] {
+        check_perturbation(&neuro_fuzzy, "neuro-fuzzy", exchange);
+        check_perturbation(&pid, "PID", exchange);
+    }
 }

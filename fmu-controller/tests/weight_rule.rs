@@ -40,6 +40,8 @@ fn random_params(rng: &mut Rng) -> NeuroFuzzyParams {
         eta_per_s: rng.uniform(0.1, 10.0),
         k_alpha: rng.uniform(0.05, 1.0),
         membership_width: rng.uniform(0.15, 0.6),
+        // the default 2 x 2 network and larger ones
+        membership_count: [2, 3, 5][(rng.uniform(0.0, 3.0) as usize).min(2)],
         ..NeuroFuzzyParams::default()
     }
 }
@@ -48,8 +50,10 @@ fn random_params(rng: &mut Rng) -> NeuroFuzzyParams {
 fn weight_rate_is_minus_eta_times_central_difference_gradient_of_eq5() {
     let mut rng = Rng(0x5EED_0001);
     let mut checked = 0;
+    let mut expected = 0;
     for _trial in 0..40 {
         let params = random_params(&mut rng);
+        expected += 10 * params.rule_count();
         let mut c = NeuroFuzzyController::new(params.clone()).unwrap();
         randomise_state(&mut c, &mut rng, 0.0, 1.0);
         let m = random_measurement(&mut rng);
@@ -99,7 +103,7 @@ fn weight_rate_is_minus_eta_times_central_difference_gradient_of_eq5() {
             }
         }
     }
-    assert_eq!(checked, 40 * 10 * 25);
+    assert_eq!(checked, expected);
 }
 
 #[test]

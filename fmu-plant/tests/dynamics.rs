@@ -162,9 +162,12 @@ fn uncontrolled_cases_fail_with_the_typed_instability_error_within_2_s() {
 #[test]
 fn a_small_load_settles_at_the_static_equilibrium() {
     // 20 N at L1 (below the ~130 N buckling load): the column must come to rest at the static
-    // solution. 10 ms calls exercise the sub-stepping (10 sub-steps of 1 ms each).
+    // solution. 10 ms calls exercise the sub-stepping (10 sub-steps of 1 ms each). 1 kg vertebrae
+    // (the former default): the slowest mode is overdamped and decays at about k / (α m), so with the
+    // 50 kg default (measured: 0.55 mm left after 8 s) it would need minutes of simulated time.
     let params = PlantParams {
         loads_n: [20.0, 0.0, 0.0, 0.0, 0.0],
+        vertebra_mass_t: 1e-3,
         ..PlantParams::default()
     };
     let plant = Plant::new(params).unwrap();

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NeuroFuzzyController" guid="{2655b8d9-2332-535f-a644-4c254981ac45}" description="Ten SISO fuzzy neuro-controllers with emotional-learning critics (Sharifzadeh-Kermani et al. 2020, Eqs. 5-10), one per trunk muscle, driving the lumbar spine&apos;s lateral posture to its targets" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NeuroFuzzyController" guid="{80efe11e-3316-5f60-86c7-ec2750f06d53}" description="Ten SISO fuzzy neuro-controllers with emotional-learning critics (Sharifzadeh-Kermani et al. 2020, Eqs. 5-10), one per trunk muscle, driving the lumbar spine&apos;s lateral posture to its targets" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="NeuroFuzzyController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -103,12 +103,12 @@
       <Real unit="mm/s" min="1e-6" max="1000000.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="controller.membership_count" valueReference="17" description="n, Gaussian membership functions per network input, centres evenly on [-1, 1]; n x n rules (decided) [2, 15] 1" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="2" max="15" start="5"/>
+    <ScalarVariable name="controller.membership_count" valueReference="17" description="n, Gaussian membership functions per network input, centres evenly on [-1, 1]; n x n rules (decided 2: centres -1 and +1, four rules that all fire at the target) [2, 15] 1" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="2" max="15" start="2"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="controller.membership_width" valueReference="18" description="sigma, standard deviation of the Gaussian membership functions on the normalised inputs (decided) [0.01, 10] 1" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" min="0.01" max="10.0" start="0.3"/>
+    <ScalarVariable name="controller.membership_width" valueReference="18" description="sigma, standard deviation of the Gaussian membership functions on the normalised inputs (decided 0.2 with n = 2: every rule fires at the target, so weights learned in the transient unlearn there) [0.01, 10] 1" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0.01" max="10.0" start="0.2"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="node.L1.z" valueReference="19" description="lateral coordinate Z of node L1 (+ = right), from the plant" causality="input" variability="continuous">

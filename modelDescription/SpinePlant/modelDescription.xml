@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SpinePlant" guid="{76bfa94e-d262-5b49-a719-29c2f95f9c09}" description="2D corotational beam-column FE model of the lumbar spine (frontal plane, L1-S1) with ten Hill muscles and ramped gravity loads (Sharifzadeh-Kermani et al. 2020)" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SpinePlant" guid="{ff2dcc38-c66a-5e18-a2e5-5717de9d1e53}" description="2D corotational beam-column FE model of the lumbar spine (frontal plane, L1-S1) with ten Hill muscles and ramped gravity loads (Sharifzadeh-Kermani et al. 2020)" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SpinePlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -168,7 +168,7 @@
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="mass.vertebra" valueReference="27" description="Lumped mass at each vertebra node L1..L5 (t = 1000 kg; 1e-3 t = 1 kg); with the carried mass it sets how fast the unstable open-loop column falls" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="t" min="0.0" start="0.001"/>
+      <Real unit="t" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="mass.carried_from_loads" valueReference="28" description="Each vertebra node also carries the mass whose weight is its load, P / g (g = 9806.65 mm/s2): the upper-body mass the paper represents by forces only (case 1: 64.7 kg at L1)" causality="parameter" variability="fixed" initial="exact">
@@ -212,7 +212,7 @@
     </ScalarVariable>
     <!-- index 39 -->
     <ScalarVariable name="stability.lateral_deflection_bound" valueReference="38" description="Instability bound: a vertebra node&apos;s |Z - Z_ref| beyond it stops the simulation with fmi2Discard (mm, &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" min="0.0" start="20.0"/>
+      <Real unit="mm" min="0.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable name="muscle.L1_left.activation" valueReference="39" description="Activation of muscle L1_left (1, in [0, 1]; values outside are clamped with a warning)" causality="input" variability="continuous">

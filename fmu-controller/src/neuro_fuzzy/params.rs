@@ -29,9 +29,16 @@ pub struct NeuroFuzzyParams {
     pub error_scale_mm: f64,
     /// ė_s, error-rate scale: ė̂ = clip(ė / ė_s, −1, 1) (mm/s).
     pub error_rate_scale_mm_per_s: f64,
-    /// n, membership functions per input (n × n rules).
+    /// n, membership functions per input (n × n rules). Default 2 (decided): centres at −1 and +1, see
+    /// `membership_width`.
     pub membership_count: usize,
     /// σ, width (standard deviation) of the Gaussian membership functions on the normalised inputs (1).
+    /// Default 0.2 (decided, with n = 2, by the search in `examples/search_defaults.rs`): near the target
+    /// the firing strengths of the two centres ±1 vary as a logistic of slope 1/σ² in the input, which
+    /// gives the network its learned velocity feedback, while all four rules fire (φ ≈ 1/4) at the
+    /// target, so weights learned in the transient are unlearned there and the inactive muscle of a level
+    /// returns to zero. With n = 5, σ = 0.3 (the model spec's starting point) the outer rules keep their
+    /// transient weights and a level stays co-activated (case 5: L1_left 0.10 with L1_right 0.05 at 20 s).
     pub membership_width: f64,
 }
 
@@ -47,8 +54,8 @@ impl Default for NeuroFuzzyParams {
             eta_per_s: 1.0,
             error_scale_mm: 2.0,
             error_rate_scale_mm_per_s: 20.0,
-            membership_count: 5,
-            membership_width: 0.3,
+            membership_count: 2,
+            membership_width: 0.2,
         }
     }
 }
@@ -149,18 +156,18 @@ static SPECS: [ParamSpec; 19] = [
         unit: "1",
         min: 2.0,
         max: 15.0,
-        default: 5.0,
+        default: 2.0,
         kind: ParamKind::Integer,
         tunable: false,
-        description: "n, Gaussian membership functions per network input, centres evenly on [-1, 1]; n x n rules (decided)",
+        description: "n, Gaussian membership functions per network input, centres evenly on [-1, 1]; n x n rules (decided 2: centres -1 and +1, four rules that all fire at the target)",
     },
     real(
         "controller.membership_width",
         "1",
         0.01,
         10.0,
-        0.3,
-        "sigma, standard deviation of the Gaussian membership functions on the normalised inputs (decided)",
+        0.2,
+        "sigma, standard deviation of the Gaussian membership functions on the normalised inputs (decided 0.2 with n = 2: every rule fires at the target, so weights learned in the transient unlearn there)",
     ),
 ];
 
