@@ -6,10 +6,9 @@
 //! PidController.fmu; an unpacked FMU folder is accepted too), else `<repo>/dist` (`cargo xtask
 //! dist`). Without them the tests print a skip notice and pass, unless `SPINE_REQUIRE_DIST=1`.
 //!
-//! All runs use 50 kg vertebrae (`plant.mass.vertebra=0.05` t): with the plant's default 1 kg the
-//! neuro-fuzzy loop goes unstable within 0.2-0.7 s at a 1 ms exchange under either algorithm
-//! (the plant discards the step), and the PID loop oscillates under Jacobi; 50 kg is the mass the
-//! controller's own closed-loop tests use (fmu-controller/tests/closed_loop.rs).
+//! All runs use the FMUs' default parameters (SpinePlant: 50 kg vertebrae plus the carried mass,
+//! damping 50 /s; NeuroFuzzyController: n = 2, σ = 0.2, η = 1 /s), the defaults chosen for both
+//! algorithms at a 1 ms exchange (fmu-controller/README.md, examples/search_defaults.rs).
 
 mod support;
 
@@ -20,10 +19,9 @@ use std::sync::Arc;
 use harness::fmi::NullSink;
 use harness::master::{Algorithm, Experiment, Simulation};
 use harness::results::{Table, spine_summary};
-use harness::ssp::{Endpoint, ParameterBinding, spine_system};
+use harness::ssp::spine_system;
 use harness::summary::CaseSummary;
 
-const MASS: &str = "plant.mass.vertebra=0.05";
 /// Steady position error allowed at 20 s (issue 5), mm.
 const MAX_ERROR_MM: f64 = 0.05;
 /// Steady muscle forces must match the static inverse within this (issue 5), N.
@@ -140,8 +138,6 @@ fn both_controllers_reach_the_static_inverse_in_all_five_cases_with_both_algorit
                         controller_path.to_str().unwrap(),
                         "--algorithm",
                         algorithm,
-                        "--set",
-                        MASS,
                         "--json",
                     ]);
                     let label = format!("case {case}, {controller}, {algorithm}");
@@ -173,12 +169,7 @@ fn a_pythonfmu_controller_holds_the_posture() {
     let out = tempfile::tempdir().unwrap();
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/python/py_pid.py");
     let controller = support::python::build_pythonfmu(&venv, &script, out.path(), "PyPid");
-    let (instance, value) = MASS.split_once('=').unwrap();
-    let parameters = vec![ParameterBinding {
-        target: Endpoint::parse(instance).unwrap(),
-        value: value.into(),
-    }];
-    let system = spine_system(&plant(&dist), &controller, parameters);
+    let system = spine_system(&plant(&dist), &controller, Vec::new());
     let experiment = Experiment {
         start: 0.0,
         stop: 20.0,
@@ -225,7 +216,7 @@ fn the_shipped_ssp_system_runs_like_the_built_in_spine_system() {
             ("resources/NeuroFuzzyController.fmu", &controller),
         ],
     );
-    let common = ["--case", "2", "--stop", "2", "--set", MASS, "--json"];
+    let common = ["--case", "2", "--stop", "2", "--json"];
     let from_ssp =
         spine_cosim(&[&["run", "--system", ssp.to_str().unwrap()][..], &common[..]].concat());
     let built_in = spine_cosim(
