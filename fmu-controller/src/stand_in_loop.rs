@@ -76,8 +76,9 @@ fn both_controllers_hold_the_stand_in_plant_on_target() {
         "PID max |e| over the last second: {pid_error} mm"
     );
     // The loop logic with the model spec's starting network (n = 5, σ = 0.3): the defaults (n = 2,
-    // σ = 0.2) are tuned for the real plant and checked there (`tests/closed_loop.rs`); on this stiff,
-    // stable toy they settle on the wrong side (measured: 0.508 mm off at 20 s).
+    // σ = 0.2) are tuned for the real plant, whose inertia they rely on, and checked there
+    // (`tests/closed_loop.rs`); on this massless toy, whose ż follows α within a step, their steep
+    // dependence on ė̂ chatters at the step rate (measured: α flips 0 ↔ 1 every step, 0.51 mm off).
     let mut nf = NeuroFuzzyController::new(NeuroFuzzyParams {
         membership_count: 5,
         membership_width: 0.3,
