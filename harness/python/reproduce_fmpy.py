@@ -14,7 +14,7 @@ Writes into --out (default results/python):
 - `case-N.png`: node Z error (mm) and muscle forces (N) over time (matplotlib).
 
 Usage: python harness/python/reproduce_fmpy.py [--dist dist] [--out results/python] [--cases 1 2 3 4 5]
-       [--stop 20] [--step 0.001] [--algorithm jacobi|gauss-seidel] [--set plant.mass.vertebra=0.05 ...]
+       [--stop 20] [--step 0.001] [--algorithm jacobi|gauss-seidel] [--set plant.mass.vertebra=0.001 ...]
 """
 
 from __future__ import annotations
@@ -40,7 +40,7 @@ def parse_set(text: str) -> tuple[str, float]:
     """`instance.variable=value` → (target, value); value as a float."""
     name, sep, value = text.partition("=")
     if not sep or "." not in name:
-        raise argparse.ArgumentTypeError(f"--set {text}: expected INSTANCE.VARIABLE=VALUE, e.g. plant.mass.vertebra=0.05")
+        raise argparse.ArgumentTypeError(f"--set {text}: expected INSTANCE.VARIABLE=VALUE, e.g. plant.mass.vertebra=0.001")
     try:
         return name.strip(), float(value)
     except ValueError:
@@ -132,7 +132,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--step", type=float, default=1e-3, help="communication step (s)")
     parser.add_argument("--algorithm", choices=["jacobi", "gauss-seidel"], default="jacobi")
     parser.add_argument("--set", type=parse_set, action="append", default=[], metavar="INSTANCE.VARIABLE=VALUE",
-                        help="a parameter over the case's, e.g. plant.mass.vertebra=0.05 (repeatable)")
+                        help="a parameter over the case's, e.g. plant.mass.vertebra=0.001 (repeatable)")
     parser.add_argument("--no-plots", action="store_true", help="skip the PNG figures")
     parser.add_argument("--compare", type=Path, metavar="SUMMARY.json",
                         help="a Rust summary (`spine-cosim reproduce`'s summary.json, or one `spine-cosim run "

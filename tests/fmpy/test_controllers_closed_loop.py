@@ -40,21 +40,14 @@ def instantiate(path, unzipped, name, parameters):
 
 
 @pytest.mark.parametrize("order", ["plant-first", "jacobi"])
-@pytest.mark.parametrize(
-    "controller, plant_parameters",
-    [
-        # 50 kg vertebrae: what the neuro-fuzzy loop needs at a 1 ms exchange (fmu-controller/README.md).
-        ("neuro_fuzzy_controller_fmu", {"mass.vertebra": 0.05}),
-        # the PID defaults hold with the plant's own defaults.
-        ("pid_controller_fmu", {}),
-    ],
-)
-def test_controller_fmu_holds_case_1(request, spine_plant_fmu, controller, plant_parameters, order):
+@pytest.mark.parametrize("controller", ["neuro_fuzzy_controller_fmu", "pid_controller_fmu"])
+def test_controller_fmu_holds_case_1(request, spine_plant_fmu, controller, order):
+    """Every FMU with its default parameters (the plant's defaults are case 1)."""
     controller_fmu = request.getfixturevalue(controller)
     plant_dir = extract(str(spine_plant_fmu))
     ctrl_dir = extract(str(controller_fmu))
     try:
-        plant, pvr = instantiate(spine_plant_fmu, plant_dir, "plant", plant_parameters)
+        plant, pvr = instantiate(spine_plant_fmu, plant_dir, "plant", {})
         ctrl, cvr = instantiate(controller_fmu, ctrl_dir, "controller", {})
         measured = [pvr[f"node.{l}.z"] for l in LEVELS] + [pvr[f"node.{l}.z_dot"] for l in LEVELS]
         fed = [cvr[f"node.{l}.z"] for l in LEVELS] + [cvr[f"node.{l}.z_dot"] for l in LEVELS]

@@ -3,8 +3,10 @@ steady states agree with `spine-cosim run --case N --json` within 1e-6 (issue 7;
 each value: N, mm, deg, N·mm), its files are in spine-cosim's formats, and a case the plant
 discards ends as `missing` with the FMU's reason and an incomplete CSV, as in spine-cosim.
 
-Cases 2 and 3 keep this in seconds (with the plant's default 1 kg vertebrae under Jacobi, case 2
-was measured to stop at t = 1.686 s; either outcome is compared with spine-cosim's); all five were run by hand (harness/python/README.md has the figures).
+Cases 2 and 3 with the FMUs' defaults keep this in seconds (all five complete under the defaults,
+run by hand: harness/python/README.md has the figures). The discard path is exercised with 1 kg
+vertebrae (`--set plant.mass.vertebra=0.001`, the former default), under which case 3 was measured
+to stop at t = 0.713 s.
 """
 
 from __future__ import annotations
@@ -18,7 +20,7 @@ from conftest import REPO, dist_dir, fmu_path, missing
 sys.path.insert(0, str(REPO / "harness" / "python"))
 
 from spine_fmpy.results import read_csv, steady_values  # noqa: E402
-from spine_fmpy.rust import require_spine_cosim, run_spine_cosim  # noqa: E402
+from spine_fmpy.rust import require_spine_cosim  # noqa: E402
 
 TOLERANCE = 1e-6
 """Issue 7's agreement on the steady states (the same calls make them bit-identical in fact)."""
@@ -26,10 +28,14 @@ TOLERANCE = 1e-6
 SCRIPT = REPO / "harness" / "python" / "reproduce_fmpy.py"
 
 
-def rust_run(binary, case: int):
-    """`spine-cosim run --case N --json`: (summary or None, stderr)."""
+LIGHT_VERTEBRAE = ["--set", "plant.mass.vertebra=0.001"]
+"""1 kg vertebrae (t): the loop at the controller's defaults cannot hold case 3 with them."""
+
+
+def rust_run(binary, case: int, extra: list[str] = ()):
+    """`spine-cosim run --case N --json [extra]`: (summary or None, stderr)."""
     done = subprocess.run(
-        [str(binary), "run", "--case", str(case), "--dist", str(dist_dir()), "--json"],
+        [str(binary), "run", "--case", str(case), "--dist", str(dist_dir()), "--json", *extra],
         cwd=REPO,
         capture_output=True,
         text=True,
@@ -51,23 +57,15 @@ def test_reproduce_fmpy_agrees_with_spine_cosim(tmp_path):
         timeout=600,
     )
     summary = json.loads((out / "summary.json").read_text(encoding="utf-8"))
-    # Exit status 1 exactly when a case stopped.
-    assert done.returncode == (1 if summary["missing"] else 0), f"exit {done.returncode}:\n{done.stdout}\n{done.stderr}"
+    # With the defaults no case stops, and the exit status is 0.
+    assert summary["missing"] == [], summary["missing"]
+    assert done.returncode == 0, f"exit {done.returncode}:\n{done.stdout}\n{done.stderr}"
     assert summary["info"]["algorithm"] == "jacobi" and summary["info"]["step_s"] == 1e-3
     completed = {c["case"]: c for c in summary["cases"]}
-    stopped = {m["case"]: m for m in summary["missing"]}
-    assert sorted([*completed, *stopped]) == cases
-    assert 3 in completed, f"case 3 stopped: {stopped.get(3)}"
+    assert sorted(completed) == cases
 
     for case in cases:
         rust, stderr = rust_run(binary, case)
-        if case in stopped:
-            # Stops where spine-cosim stops, with the plant's reason, and leaves an incomplete CSV.
-            failure = stopped[case]["failure"]
-            assert rust is None, f"spine-cosim completed case {case}; fmpy's run stopped: {failure}"
-            assert f"t = {failure['time_s']} s" in stderr and "fmi2Discard" in failure["message"], (failure, stderr)
-            assert (out / f"case-{case}.incomplete.csv").is_file() and not (out / f"case-{case}.csv").exists()
-            continue
         assert rust is not None, f"spine-cosim stopped case {case} where fmpy's run completed: {stderr}"
         ours, theirs = steady_values(completed[case]), steady_values(rust)
         assert ours.keys() == theirs.keys()
@@ -80,3 +78,27 @@ def test_reproduce_fmpy_agrees_with_spine_cosim(tmp_path):
     assert rows[-1][0] == 20.0 and len(rows) == 2001 and "plant.muscle.L1_left.force" in header
     png = out / "case-3.png"
     assert png.is_file() and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 20_000
+
+
+def test_reproduce_fmpy_stops_where_spine_cosim_stops(tmp_path):
+    """A case the plant discards (1 kg vertebrae, case 3) ends as `missing` with the FMU's reason
+    and an incomplete CSV, exit status 1, at the time spine-cosim stops with the same setting."""
+    fmu_path("SpinePlant"), fmu_path("NeuroFuzzyController")
+    binary = require_spine_cosim(missing)
+    out = tmp_path / "python"
+    done = subprocess.run(
+        [sys.executable, str(SCRIPT), "--dist", str(dist_dir()), "--out", str(out), "--cases", "3", "--no-plots",
+         *LIGHT_VERTEBRAE],
+        cwd=REPO,
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    summary = json.loads((out / "summary.json").read_text(encoding="utf-8"))
+    assert done.returncode == 1, f"exit {done.returncode}:\n{done.stdout}\n{done.stderr}"
+    assert summary["cases"] == [] and [m["case"] for m in summary["missing"]] == [3], summary
+    failure = summary["missing"][0]["failure"]
+    rust, stderr = rust_run(binary, 3, LIGHT_VERTEBRAE)
+    assert rust is None, f"spine-cosim completed case 3; fmpy's run stopped: {failure}"
+    assert f"t = {failure['time_s']} s" in stderr and "fmi2Discard" in failure["message"], (failure, stderr)
+    assert (out / "case-3.incomplete.csv").is_file() and not (out / "case-3.csv").exists()

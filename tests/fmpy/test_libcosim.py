@@ -1,6 +1,7 @@
 """libcosimpy (the Open Simulation Platform's libcosim with the FMI Library parser, stricter than
 fmpy's) loads every packaged FMU with no warning or error from its parser, connects SpinePlant and
-NeuroFuzzyController, runs case 3 for 20 s at 1 ms and holds the posture.
+NeuroFuzzyController, runs case 3 for 20 s at 1 ms with the FMUs' default parameters, holds the
+posture and settles within 2 N of the static inverse (issue 7).
 
 Every libcosim call runs in a subprocess (`python -m spine_fmpy.libcosim_run`), so a crash of the
 C++ library is a failed test, not a dead pytest. libcosim's log (TRACE level, FMI Library messages
@@ -28,10 +29,8 @@ CASE = 3
 STEP_NS = 1_000_000
 """1 ms, as an integer number of nanoseconds."""
 STOP_S = 20.0
-HEAVY = {"mass.vertebra": 0.05}
-"""50 kg vertebrae (t): the neuro-fuzzy loop under a Jacobi coupling (libcosim's fixed-step
-algorithm steps every FMU on the values of t_n) at 1 ms needs them; with the default 1 kg the
-forces ended up to 818 N from the statics in case 3 (measured, Rust master and libcosim alike)."""
+FORCE_TOLERANCE_N = 2.0
+"""Issue 7's steady-state tolerance per muscle force."""
 
 PROBLEM = re.compile(r"\[(warning|error|fatal)\]")
 """A libcosim log line of level warning, error or fatal (the FMI Library parser reports through
@@ -91,10 +90,9 @@ def test_the_parser_check_sees_a_broken_model_description(neuro_fuzzy_controller
 
 @pytest.fixture(scope="module")
 def case_3_run():
-    """libcosim's run of case 3 (50 kg vertebrae, 20 s, 1 ms): (log lines, RESULT)."""
-    extra = [f"{k}={v}" for k, v in HEAVY.items()]
+    """libcosim's run of case 3 (the FMUs' defaults, 20 s, 1 ms): (log lines, RESULT)."""
     plant, controller = fmu_path("SpinePlant"), fmu_path("NeuroFuzzyController")
-    return libcosim("run", str(plant), str(controller), str(CASE), str(STOP_S), str(STEP_NS), *extra)
+    return libcosim("run", str(plant), str(controller), str(CASE), str(STOP_S), str(STEP_NS))
 
 
 @pytest.fixture(scope="module")
@@ -115,28 +113,20 @@ def test_libcosim_runs_case_3_and_holds_the_posture(case_3_run):
 
 def test_libcosim_reaches_the_rust_jacobi_steady_state_within_2_n(case_3_run, spine_cosim):
     """libcosim's coupling is Jacobi: it must land where `spine-cosim run --algorithm jacobi` does.
-    2 N: issue 7's steady-state tolerance (measured: 2e-4 N)."""
+    2 N: issue 7's steady-state tolerance (measured: 8.6e-7 N)."""
     _, result = case_3_run
-    sets = [a for k, v in HEAVY.items() for a in ("--set", f"plant.{k}={v}")]
-    rust = json.loads(
-        run_spine_cosim(spine_cosim, ["run", "--case", str(CASE), "--dist", str(dist_dir()), "--json", *sets])
-    )
+    rust = json.loads(run_spine_cosim(spine_cosim, ["run", "--case", str(CASE), "--dist", str(dist_dir()), "--json"]))
     differences = {m["name"]: abs(f - m["force"]) for f, m in zip(result["forces"], rust["muscles"])}
     print(f"\nlibcosim vs spine-cosim (Jacobi), case {CASE}: max |dF| = {max(differences.values()):.3g} N")
-    assert max(differences.values()) < 2.0, differences
+    assert max(differences.values()) < FORCE_TOLERANCE_N, differences
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=AssertionError,
-    reason="the neuro-fuzzy loop co-activates under a Jacobi coupling in case 3 (measured: L1_left "
-    "101 N vs the statics' 50 N, L1_right 36 N vs 0; spine-cosim --algorithm jacobi gives the same, "
-    "its Gauss-Seidel run is within 0.2 N); libcosimpy offers no Gauss-Seidel",
-)
 def test_libcosim_case_3_settles_within_2_n_of_the_statics(case_3_run, spine_cosim):
+    """Issue 7: libcosim's Jacobi run of case 3 ends within 2 N per muscle of the static inverse
+    (`spine-cosim statics --case 3`): a co-activating loop can hold the posture and still fail this."""
     _, result = case_3_run
     reference = statics(spine_cosim, CASE)
     differences = {m["name"]: abs(f - m["force"]) for f, m in zip(result["forces"], reference["muscles"])}
     print(f"\nlibcosim vs statics, case {CASE}: max |dF| = {max(differences.values()):.3g} N")
-    assert max(differences.values()) < 2.0, differences
     assert list(differences) == MUSCLES
+    assert max(differences.values()) < FORCE_TOLERANCE_N, differences

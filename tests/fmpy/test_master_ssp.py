@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import zipfile
 from pathlib import Path
-from types import SimpleNamespace
 
 from conftest import REPO, fmu_path
 
@@ -36,10 +35,8 @@ def test_spine_ssd_is_schema_valid_with_twenty_connections(tmp_path):
 
 
 def test_spine_ssp_runs_in_fmpy_simulate_ssp_and_holds_the_posture(tmp_path):
-    # 50 kg vertebrae, as spine-cosim's tests use: with the plant's default 1 kg the neuro-fuzzy
-    # loop is unstable under a Jacobi master at 1 ms (the plant discards the step, fmpy raises).
-    parameters = SimpleNamespace(parameters=[SimpleNamespace(name="plant.mass.vertebra", value=0.05)])
-    result = simulate_ssp(str(pack(tmp_path)), stop_time=1.0, step_size=1e-3, parameter_set=parameters)
+    # No parameter set: the FMUs' defaults, which are load case 1 of Table 1 (fmpy has Jacobi only).
+    result = simulate_ssp(str(pack(tmp_path)), stop_time=1.0, step_size=1e-3)
     assert len(result) >= 1000
     names = result.dtype.names
     assert "plant.node.L1.z" in names and "controller.muscle.L1_left.activation" in names

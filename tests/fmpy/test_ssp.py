@@ -8,15 +8,17 @@ What fmpy's SSP support does and does not do, and how the test copes:
 - It only has a Jacobi loop (every FMU steps on the connector values of the previous step), starts
   every input at 0.0 (not at the connected output's initial value), accumulates time
   (`time += step_size`) and labels each result row with the step's start time.
-- It ignores ParameterBindings (the .ssd has none): the case's loads (N), origin distance (mm) and
-  the vertebra mass (t) go in through `parameter_set`.
+- It ignores ParameterBindings (the .ssd has none): the case's loads (N) and origin distance (mm)
+  go in through `parameter_set`; every other parameter keeps the FMUs' defaults.
 - It records only the connectors of the .ssd: activations and node positions, not the plant's
   muscle forces. The force difference is therefore taken as |Δα| × F/α, with F/α the statics' force
   per unit activation (f_max·f_l at the static lengths, ≈ 880 N; the largest over the active
   muscles, applied to all ten: the node positions, hence muscle lengths, agree to 0.05 mm).
-- 50 kg vertebrae: the neuro-fuzzy loop under a Jacobi coupling at 1 ms needs them (as in
-  test_master_ssp.py). Case 4 is where that loop reaches the statics; in case 3 it co-activates
-  (strict xfail, measured 51 N in spine-cosim's Jacobi run).
+- Case 3 is issue 7's case; case 4 (a load on a lower level) is run too, as it costs ≈ 4 s.
+
+Measured at 3e13564 (the FMUs' defaults) this fails: fmpy's zero inputs at t = 0 show the controller a
+10 mm error at L1 for one step, which sends the loop into a sustained limit cycle of the L1 muscle
+pair (case 3: 820 N from spine-cosim and from the statics; case 4: 13 N); see harness/python/README.md.
 """
 
 from __future__ import annotations
@@ -41,7 +43,6 @@ from spine_fmpy.rust import require_spine_cosim, run_spine_cosim, statics  # noq
 SSD = REPO / "systems" / "spine.ssd"
 STOP_S = 20.0
 STEP_S = 1e-3
-VERTEBRA_MASS_T = 0.05
 FORCE_TOLERANCE_N = 2.0
 """Issue 7's steady-state tolerance per muscle force."""
 
@@ -56,28 +57,15 @@ def pack(directory: Path) -> Path:
     return archive
 
 
-@pytest.mark.parametrize(
-    "case",
-    [
-        4,
-        pytest.param(
-            3,
-            marks=pytest.mark.xfail(
-                strict=True,
-                raises=AssertionError,
-                reason="Jacobi co-activation of the neuro-fuzzy loop in case 3 (spine-cosim's Jacobi "
-                "run: 51 N from the statics; its Gauss-Seidel run 0.2 N); simulate_ssp has Jacobi only",
-            ),
-        ),
-    ],
-)
+@pytest.mark.parametrize("case", [3, 4])
 def test_simulate_ssp_converges_to_the_statics(case, tmp_path):
     if not SSD.is_file():
         missing(f"{SSD} not found")
     binary = require_spine_cosim(missing)
     reference = statics(binary, case)
-    values = dict(case_parameters(case), **{"mass.vertebra": VERTEBRA_MASS_T})
-    parameter_set = SimpleNamespace(parameters=[SimpleNamespace(name=f"plant.{k}", value=v) for k, v in values.items()])
+    parameter_set = SimpleNamespace(
+        parameters=[SimpleNamespace(name=f"plant.{k}", value=v) for k, v in case_parameters(case).items()]
+    )
     archive = pack(tmp_path)
     started = time.perf_counter()
     result = simulate_ssp(str(archive), stop_time=STOP_S, step_size=STEP_S, parameter_set=parameter_set)
@@ -93,8 +81,7 @@ def test_simulate_ssp_converges_to_the_statics(case, tmp_path):
     }
     # The same file in spine-cosim (its Jacobi has the same one-step delay; only the first step's
     # inputs differ: fmpy starts them at 0.0): the same steady state within 2 N.
-    sets = [a for k, v in values.items() if k == "mass.vertebra" for a in ("--set", f"plant.{k}={v}")]
-    rust = json.loads(run_spine_cosim(binary, ["run", "--system", str(archive), "--case", str(case), "--json", *sets]))
+    rust = json.loads(run_spine_cosim(binary, ["run", "--system", str(archive), "--case", str(case), "--json"]))
     rust_errors = {
         m["name"]: abs(result[f"plant.muscle.{m['name']}.activation"][-1] - m["activation"]) * force_per_activation
         for m in rust["muscles"]
