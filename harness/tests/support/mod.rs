@@ -85,7 +85,17 @@ pub fn toy_library(omit_do_step: bool) -> PathBuf {
 }
 
 /// Writes a zip archive at `path` with the given (name, contents) entries, names stored as given.
+/// The archive is written under a unique temporary name and renamed into place, so tests running in
+/// parallel that build the same archive never read one half-written.
 pub fn write_zip(path: &Path, entries: &[(&str, &[u8])]) {
+    static NEXT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let partial = path.with_extension(format!("partial-{}-{n}", std::process::id()));
+    write_zip_to(&partial, entries);
+    std::fs::rename(&partial, path).expect("rename zip into place");
+}
+
+fn write_zip_to(path: &Path, entries: &[(&str, &[u8])]) {
     let file = std::fs::File::create(path).expect("create zip");
     let mut zip = zip::ZipWriter::new(file);
     let options = zip::write::SimpleFileOptions::default();
