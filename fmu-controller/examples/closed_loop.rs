@@ -71,7 +71,12 @@ fn main() {
             Some(t0) if t >= t0 && t < t0 + 0.5 => [100.0, 0.0, 0.0, 0.0, 0.0],
             _ => [0.0; 5],
         };
-        let r = support::run_perturbed(
+        // CLOSED_LOOP_ZERO_START=n: the controller's inputs are 0.0 over the first n steps.
+        let zero_steps: usize = std::env::var("CLOSED_LOOP_ZERO_START")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(0);
+        let r = support::run_disturbed(
             params,
             controller.as_mut(),
             nf.target_z_mm,
@@ -79,6 +84,7 @@ fn main() {
             t_end,
             &extra,
             support::Exchange::from_env(),
+            zero_steps,
         );
         println!(
             "case {case}: t={:.3}s final max|e|={:.3e} mm last1s={:.3e} peak={:.3} settle={:?} fail={:?} ({:.1} s wall)",

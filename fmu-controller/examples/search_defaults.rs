@@ -7,12 +7,15 @@
 //! neuro-fuzzy parameter by its FMU name (`controller.eta`, `controller.membership_width`, ...).
 //! `SEARCH_FULL=1` runs every check even after a failure (for the table of a chosen candidate);
 //! `SEARCH_PID=1` also checks the PID defaults on the candidate plant; `SEARCH_STABILITY_ONLY=1` drops the
-//! co-activation and force criteria of R2 (keeps max |e| at 20 s).
+//! co-activation and force criteria of R2 (keeps max |e| at 20 s); `SEARCH_ZERO_STEPS=n` gives R5 n
+//! zero-input steps instead of 1.
 //!
 //! Requirements (units mm, N, s): R1 uncontrolled: `Unstable` within 2 s, every case; R2 neuro-fuzzy,
 //! 1 ms exchange, 20 s, every case, plant-first and Jacobi order: max |e| < 0.05 mm at 20 s, no level with
 //! both activations > 1e-3, every muscle force within 2 N of the static inverse; R4 case 1 settled, then
-//! +100 N at L1 from 10 s for 0.5 s: |e| < 2 mm throughout, back within 0.05 mm at 20 s.
+//! +100 N at L1 from 10 s for 0.5 s: |e| < 2 mm throughout, back within 0.05 mm at 20 s; R5 the R2
+//! criteria after a disturbed start: the controller's inputs are 0.0 over the first step (a master that
+//! starts every connector at 0.0, e.g. fmpy's `simulate_ssp`), so it sees e = 10 mm at L1.
 
 #[path = "../tests/support/closed_loop.rs"]
 mod support;
@@ -22,7 +25,7 @@ use fmu_controller::{
     Controller, NeuroFuzzyController, NeuroFuzzyParams, PidController, PidParams,
 };
 use fmu_plant::{Plant, PlantError, PlantInputs, PlantParams};
-use support::{Exchange, SETTLE_BAND_MM, run_perturbed};
+use support::{Exchange, SETTLE_BAND_MM, run_disturbed};
 
 /// Co-activation threshold of R2 (1).
 const COACTIVATION: f64 = 1e-3;
@@ -72,6 +75,7 @@ fn check(
     targets: [f64; 5],
     exchange: Exchange,
     perturb: bool,
+    zero_input_steps: usize,
 ) -> (bool, String) {
     let plant = Plant::new(params.clone()).unwrap();
     let extra = |t: f64| {
@@ -81,7 +85,16 @@ fn check(
             [0.0; 5]
         }
     };
-    let r = run_perturbed(params, controller, targets, 1e-3, 20.0, &extra, exchange);
+    let r = run_disturbed(
+        params,
+        controller,
+        targets,
+        1e-3,
+        20.0,
+        &extra,
+        exchange,
+        zero_input_steps,
+    );
     if let Some(f) = r.failure {
         return (false, format!("FAIL {f}"));
     }
@@ -92,6 +105,12 @@ fn check(
     let coactivation = (0..5)
         .map(|l| r.activations[2 * l].min(r.activations[2 * l + 1]))
         .fold(0.0, f64::max);
+    let coactivated_level = (0..5)
+        .max_by(|&a, &b| {
+            let c = |l: usize| r.activations[2 * l].min(r.activations[2 * l + 1]);
+            c(a).total_cmp(&c(b))
+        })
+        .map_or(0, |l| l + 1);
     let stability_only = std::env::var("SEARCH_STABILITY_ONLY").as_deref() == Ok("1");
     let pass = if perturb {
         r.peak_error_mm < PERTURBATION_BOUND_MM && r.final_max_error_mm < SETTLE_BAND_MM
@@ -102,12 +121,13 @@ fn check(
     (
         pass,
         format!(
-            "{} |e|20={:.2e} peak={:.3} settle={:?} coact={:.2e} dF={:.2}",
+            "{} |e|20={:.2e} peak={:.3} settle={:?} coact={:.2e} (L{}) dF={:.2}",
             if pass { "ok  " } else { "FAIL" },
             r.final_max_error_mm,
             r.peak_error_mm,
             r.settle_time_s.map(|t| (t * 100.0).round() / 100.0),
             coactivation,
+            coactivated_level,
             force_gap
         ),
     )
@@ -153,6 +173,7 @@ fn evaluate(c: &Candidate, full: bool, with_pid: bool) -> (bool, Vec<String>) {
             nf.target_z_mm,
             exchange,
             false,
+            0,
         );
         rows.push(format!("R2 nf {exchange:?} case {case}: {row}"));
         all &= ok;
@@ -162,8 +183,39 @@ fn evaluate(c: &Candidate, full: bool, with_pid: bool) -> (bool, Vec<String>) {
     }
     for exchange in [Exchange::PlantFirst, Exchange::Jacobi] {
         let mut ctl = NeuroFuzzyController::new(nf.clone()).unwrap();
-        let (ok, row) = check(plant_params(1, c), &mut ctl, nf.target_z_mm, exchange, true);
+        let (ok, row) = check(
+            plant_params(1, c),
+            &mut ctl,
+            nf.target_z_mm,
+            exchange,
+            true,
+            0,
+        );
         rows.push(format!("R4 nf {exchange:?} perturbed case 1: {row}"));
+        all &= ok;
+        if !all && !full {
+            return (false, rows);
+        }
+    }
+    // R5: the R2 criteria after a disturbed start (the first step's inputs are all 0.0;
+    // SEARCH_ZERO_STEPS=n makes it the first n steps).
+    let zero_steps: usize = std::env::var("SEARCH_ZERO_STEPS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(1);
+    for (exchange, case) in order {
+        let mut ctl = NeuroFuzzyController::new(nf.clone()).unwrap();
+        let (ok, row) = check(
+            plant_params(case, c),
+            &mut ctl,
+            nf.target_z_mm,
+            exchange,
+            false,
+            zero_steps,
+        );
+        rows.push(format!(
+            "R5 nf {exchange:?} zero-input start ({zero_steps} steps) case {case}: {row}"
+        ));
         all &= ok;
         if !all && !full {
             return (false, rows);
@@ -180,12 +232,20 @@ fn evaluate(c: &Candidate, full: bool, with_pid: bool) -> (bool, Vec<String>) {
                     nf.target_z_mm,
                     exchange,
                     false,
+                    0,
                 );
                 rows.push(format!("R3 pid {exchange:?} case {case}: {row}"));
                 all &= ok;
             }
             let mut ctl = PidController::new(pid.clone()).unwrap();
-            let (ok, row) = check(plant_params(1, c), &mut ctl, nf.target_z_mm, exchange, true);
+            let (ok, row) = check(
+                plant_params(1, c),
+                &mut ctl,
+                nf.target_z_mm,
+                exchange,
+                true,
+                0,
+            );
             rows.push(format!("R4 pid {exchange:?} perturbed case 1: {row}"));
             all &= ok;
         }

@@ -11,7 +11,7 @@ use fmu_controller::{
     Controller, NeuroFuzzyController, NeuroFuzzyParams, PidController, PidParams,
 };
 use fmu_plant::PlantParams;
-use support::{Exchange, LoopResult, SETTLE_BAND_MM, net_lateral_force_n, run_perturbed};
+use support::{Exchange, LoopResult, SETTLE_BAND_MM, net_lateral_force_n, run_disturbed};
 
 const H_S: f64 = 1e-3;
 const T_END_S: f64 = 20.0;
@@ -34,9 +34,15 @@ struct Steady {
     coactivation: f64,
 }
 
-fn run_case(controller: &mut dyn Controller, case: u8, exchange: Exchange) -> Steady {
+/// One case; the controller's inputs are 0.0 over the first `zero_input_steps` steps.
+fn run_case(
+    controller: &mut dyn Controller,
+    case: u8,
+    exchange: Exchange,
+    zero_input_steps: usize,
+) -> Steady {
     let params = PlantParams::case(case).unwrap();
-    let r = run_perturbed(
+    let r = run_disturbed(
         params.clone(),
         controller,
         TABLE2_TARGET_Z_MM,
@@ -44,6 +50,7 @@ fn run_case(controller: &mut dyn Controller, case: u8, exchange: Exchange) -> St
         T_END_S,
         &|_| [0.0; 5],
         exchange,
+        zero_input_steps,
     );
     let plant = fmu_plant::Plant::new(params).unwrap();
     let inverse = fmu_plant::statics::static_inverse(&plant).expect("static inverse");
@@ -97,10 +104,11 @@ fn describe(name: &str, case: u8, exchange: Exchange, s: &Steady) -> String {
 
 /// Runs all five cases in both exchange orders with `make`'s controller and the plant defaults; each run
 /// must hold (no failure, max |e| < [`SETTLE_BAND_MM`] at the end and over the last second) and pass
-/// `criterion`.
+/// `criterion`. The controller's inputs are 0.0 over the first `zero_input_steps` steps.
 fn check_all_cases(
     make: &dyn Fn() -> Box<dyn Controller>,
     name: &str,
+    zero_input_steps: usize,
     criterion: &dyn Fn(&Steady) -> bool,
 ) {
     let mut report = String::new();
@@ -108,7 +116,7 @@ fn check_all_cases(
     for exchange in [Exchange::PlantFirst, Exchange::Jacobi] {
         for case in 1..=5u8 {
             let mut controller = make();
-            let s = run_case(controller.as_mut(), case, exchange);
+            let s = run_case(controller.as_mut(), case, exchange, zero_input_steps);
             report += &describe(name, case, exchange, &s);
             ok &= s.r.failure.is_none()
                 && s.r.final_max_error_mm < SETTLE_BAND_MM
@@ -132,16 +140,32 @@ fn pid() -> Box<dyn Controller> {
 fn neuro_fuzzy_controller_holds_all_five_cases_in_both_orders_at_the_static_inverse() {
     // Issue 5's steady-state criterion. Measured with the defaults (both orders): max |e| at 20 s
     // ≤ 2.7e-3 mm, co-activation ≤ 1.1e-4, every muscle force within 0.56 N of the static inverse.
-    check_all_cases(&neuro_fuzzy, "neuro-fuzzy", &|s| {
+    check_all_cases(&neuro_fuzzy, "neuro-fuzzy", 0, &|s| {
         s.coactivation <= COACTIVATION && s.force_gap_n <= FORCE_TOLERANCE_N
     });
+}
+
+#[test]
+fn neuro_fuzzy_controller_reaches_the_static_inverse_after_a_zero_input_first_step() {
+    // A master that starts every connector at 0.0 (fmpy's simulate_ssp) shows the controller Z = 0,
+    // Ż = 0 over the first step, i.e. e = Z_target (10 mm at L1). With the raw error in the critic that
+    // one step moved the L1 weights by ~0.6 and the loop settled into a bang-bang limit cycle of the L1
+    // pair (~840 N peak to peak); the critic's error limit e_c = 0.5 mm bounds the step. Measured with
+    // the defaults (both orders): max |e| at 20 s ≤ 2.7e-3 mm, co-activation ≤ 1.9e-4, every muscle
+    // force within 0.57 N of the static inverse; the same criteria as the undisturbed start.
+    check_all_cases(
+        &neuro_fuzzy,
+        "neuro-fuzzy, zero-input first step",
+        1,
+        &|s| s.coactivation <= COACTIVATION && s.force_gap_n <= FORCE_TOLERANCE_N,
+    );
 }
 
 #[test]
 fn pid_controller_holds_all_five_cases_in_both_orders_at_the_static_inverse() {
     // Measured: max |e| at 20 s ≤ 4.3e-10 mm, force gaps ≤ 1e-6 N: the PID's integrators leave
     // |e| ~ 1e-10 mm, and it never co-activates (by construction).
-    check_all_cases(&pid, "PID", &|s| {
+    check_all_cases(&pid, "PID", 0, &|s| {
         s.coactivation == 0.0 && s.force_gap_n <= 1e-4 && s.lateral_gap_n <= 1e-4
     });
 }
@@ -157,7 +181,7 @@ fn check_perturbation(make: &dyn Fn() -> Box<dyn Controller>, name: &str, exchan
             [0.0; 5]
         }
     };
-    let r = run_perturbed(
+    let r = run_disturbed(
         PlantParams::case(1).unwrap(),
         controller.as_mut(),
         TABLE2_TARGET_Z_MM,
@@ -165,6 +189,7 @@ fn check_perturbation(make: &dyn Fn() -> Box<dyn Controller>, name: &str, exchan
         T_END_S,
         &extra,
         exchange,
+        0,
     );
     eprintln!(
         "{name} {exchange:?} perturbed case 1: peak {:.3} mm, at end {:.2e} mm, last 1 s {:.2e} mm, failure {:?}",

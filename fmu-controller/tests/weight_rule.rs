@@ -1,5 +1,5 @@
-//! The implemented weight rule is steepest descent on the cost of Eq. 5 (Eqs. 7-10), checked by finite
-//! differences through the network.
+//! The implemented weight rule is steepest descent on the cost of Eq. 5 (Eqs. 7-10) on the critic's
+//! saturated signals, checked by finite differences through the network.
 // Indexing by muscle number mirrors the equations (muscle k, rule i) more plainly than iterators.
 #![allow(clippy::needless_range_loop)]
 
@@ -10,13 +10,19 @@ use fmu_controller::names::{N_MUSCLES, Side, level_of_muscle};
 use fmu_controller::neuro_fuzzy::network::activation;
 use fmu_controller::{Controller, NeuroFuzzyController, NeuroFuzzyParams};
 
-/// E(w) of Eq. 5 for one muscle, written out from the paper, with the plant modelled by its Jacobian
-/// sign (Eq. 6): Z(w) = Z₀ + j (α(w) − α₀), ė and ∫e held; α(w) = Σ w_i φ_i through the network.
+/// E(w) of Eq. 5 for one muscle, written out from the paper, on the critic's saturated signals, with the
+/// plant modelled by its Jacobian sign (Eq. 6): the critic's error is ē₀ − j (α(w) − α₀), where
+/// ē₀ = clip(Z_target − Z₀, ±e_c) is what the critic sees at the current weights (Eq. 8's
+/// ∂r_e/∂Z = −h1 is kept at the saturated point: the rule moves the weights as the unsaturated critic
+/// would at the clipped error, it does not switch learning off beyond e_c); ė̄ = clip(ė, ±ė_s) and ∫ē
+/// held; α(w) = Σ w_i φ_i through the network.
 struct CostModel {
     phi: Vec<f64>,
     alpha0: f64,
     z0_mm: f64,
     target_mm: f64,
+    critic_error_limit_mm: f64,
+    error_rate_scale: f64,
     e_dot: f64,
     integral: f64,
     j: f64,
@@ -28,9 +34,13 @@ struct CostModel {
 impl CostModel {
     fn cost(&self, w: &[f64]) -> f64 {
         let alpha: f64 = w.iter().zip(&self.phi).map(|(w, p)| w * p).sum();
-        let z = self.z0_mm + self.j * (alpha - self.alpha0);
-        let e = self.target_mm - z;
-        let r_e = self.h[0] * e + self.h[1] * self.e_dot + self.h[2] * self.integral;
+        let limit = self.critic_error_limit_mm;
+        let e_seen = (self.target_mm - self.z0_mm).clamp(-limit, limit);
+        let e = e_seen - self.j * (alpha - self.alpha0);
+        let rate = self
+            .e_dot
+            .clamp(-self.error_rate_scale, self.error_rate_scale);
+        let r_e = self.h[0] * e + self.h[1] * rate + self.h[2] * self.integral;
         0.5 * self.k_e * r_e * r_e + 0.5 * self.k_alpha * alpha.abs() * alpha.abs()
     }
 }
@@ -40,6 +50,8 @@ fn random_params(rng: &mut Rng) -> NeuroFuzzyParams {
         eta_per_s: rng.uniform(0.1, 10.0),
         k_alpha: rng.uniform(0.05, 1.0),
         membership_width: rng.uniform(0.15, 0.6),
+        // below and above the random errors (±3 mm), so both the linear and the saturated critic occur
+        critic_error_limit_mm: rng.uniform(0.2, 4.0),
         // the default 2 x 2 network and larger ones
         membership_count: [2, 3, 5][(rng.uniform(0.0, 3.0) as usize).min(2)],
         ..NeuroFuzzyParams::default()
@@ -67,6 +79,8 @@ fn weight_rate_is_minus_eta_times_central_difference_gradient_of_eq5() {
                 phi: phi.clone(),
                 z0_mm: m.z_mm[level],
                 target_mm: params.target_z_mm[level],
+                critic_error_limit_mm: params.critic_error_limit_mm,
+                error_rate_scale: params.error_rate_scale_mm_per_s,
                 e_dot: -m.z_dot_mm_per_s[level],
                 integral: c.state().muscles[muscle].error_integral_mm_s,
                 j: Side::of_muscle(muscle).jacobian_sign(),

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NeuroFuzzyController" guid="{80efe11e-3316-5f60-86c7-ec2750f06d53}" description="Ten SISO fuzzy neuro-controllers with emotional-learning critics (Sharifzadeh-Kermani et al. 2020, Eqs. 5-10), one per trunk muscle, driving the lumbar spine&apos;s lateral posture to its targets" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NeuroFuzzyController" guid="{328a8164-b176-5293-869b-1099c761c8e4}" description="Ten SISO fuzzy neuro-controllers with emotional-learning critics (Sharifzadeh-Kermani et al. 2020, Eqs. 5-10), one per trunk muscle, driving the lumbar spine&apos;s lateral posture to its targets" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="NeuroFuzzyController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -103,217 +103,220 @@
       <Real unit="mm/s" min="1e-6" max="1000000.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="controller.membership_count" valueReference="17" description="n, Gaussian membership functions per network input, centres evenly on [-1, 1]; n x n rules (decided 2: centres -1 and +1, four rules that all fire at the target) [2, 15] 1" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="2" max="15" start="2"/>
+    <ScalarVariable name="controller.critic_error_limit" valueReference="17" description="e_c, the critic r_e = h1 e + h2 de/dt + h3 int(e) and its integral see e clipped to +-e_c and de/dt clipped to +-error_rate_scale, so one sample with a large error (e.g. connectors starting at 0.0) cannot make a large weight step (decided 0.5: above the closed-loop transients, no co-activation after a zero-input first step) [0.000001, 1000] mm" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="mm" min="1e-6" max="1000.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="controller.membership_width" valueReference="18" description="sigma, standard deviation of the Gaussian membership functions on the normalised inputs (decided 0.2 with n = 2: every rule fires at the target, so weights learned in the transient unlearn there) [0.01, 10] 1" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" min="0.01" max="10.0" start="0.2"/>
+    <ScalarVariable name="controller.membership_count" valueReference="18" description="n, Gaussian membership functions per network input, centres evenly on [-1, 1]; n x n rules (decided 2: centres -1 and +1, four rules that all fire at the target) [2, 15] 1" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="2" max="15" start="2"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="node.L1.z" valueReference="19" description="lateral coordinate Z of node L1 (+ = right), from the plant" causality="input" variability="continuous">
-      <Real unit="mm" start="10.0"/>
+    <ScalarVariable name="controller.membership_width" valueReference="19" description="sigma, standard deviation of the Gaussian membership functions on the normalised inputs (decided 0.2 with n = 2: every rule fires at the target, so weights learned in the transient unlearn there) [0.01, 10] 1" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0.01" max="10.0" start="0.2"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="node.L2.z" valueReference="20" description="lateral coordinate Z of node L2 (+ = right), from the plant" causality="input" variability="continuous">
-      <Real unit="mm" start="6.2"/>
+    <ScalarVariable name="node.L1.z" valueReference="20" description="lateral coordinate Z of node L1 (+ = right), from the plant" causality="input" variability="continuous">
+      <Real unit="mm" start="10.0"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="node.L3.z" valueReference="21" description="lateral coordinate Z of node L3 (+ = right), from the plant" causality="input" variability="continuous">
-      <Real unit="mm" start="3.0"/>
+    <ScalarVariable name="node.L2.z" valueReference="21" description="lateral coordinate Z of node L2 (+ = right), from the plant" causality="input" variability="continuous">
+      <Real unit="mm" start="6.2"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="node.L4.z" valueReference="22" description="lateral coordinate Z of node L4 (+ = right), from the plant" causality="input" variability="continuous">
-      <Real unit="mm" start="1.7"/>
+    <ScalarVariable name="node.L3.z" valueReference="22" description="lateral coordinate Z of node L3 (+ = right), from the plant" causality="input" variability="continuous">
+      <Real unit="mm" start="3.0"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="node.L5.z" valueReference="23" description="lateral coordinate Z of node L5 (+ = right), from the plant" causality="input" variability="continuous">
-      <Real unit="mm" start="0.4"/>
+    <ScalarVariable name="node.L4.z" valueReference="23" description="lateral coordinate Z of node L4 (+ = right), from the plant" causality="input" variability="continuous">
+      <Real unit="mm" start="1.7"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="node.L1.z_dot" valueReference="24" description="lateral velocity dZ/dt of node L1, from the plant" causality="input" variability="continuous">
-      <Real unit="mm/s" start="0.0"/>
+    <ScalarVariable name="node.L5.z" valueReference="24" description="lateral coordinate Z of node L5 (+ = right), from the plant" causality="input" variability="continuous">
+      <Real unit="mm" start="0.4"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="node.L2.z_dot" valueReference="25" description="lateral velocity dZ/dt of node L2, from the plant" causality="input" variability="continuous">
+    <ScalarVariable name="node.L1.z_dot" valueReference="25" description="lateral velocity dZ/dt of node L1, from the plant" causality="input" variability="continuous">
       <Real unit="mm/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="node.L3.z_dot" valueReference="26" description="lateral velocity dZ/dt of node L3, from the plant" causality="input" variability="continuous">
+    <ScalarVariable name="node.L2.z_dot" valueReference="26" description="lateral velocity dZ/dt of node L2, from the plant" causality="input" variability="continuous">
       <Real unit="mm/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="node.L4.z_dot" valueReference="27" description="lateral velocity dZ/dt of node L4, from the plant" causality="input" variability="continuous">
+    <ScalarVariable name="node.L3.z_dot" valueReference="27" description="lateral velocity dZ/dt of node L3, from the plant" causality="input" variability="continuous">
       <Real unit="mm/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="node.L5.z_dot" valueReference="28" description="lateral velocity dZ/dt of node L5, from the plant" causality="input" variability="continuous">
+    <ScalarVariable name="node.L4.z_dot" valueReference="28" description="lateral velocity dZ/dt of node L4, from the plant" causality="input" variability="continuous">
       <Real unit="mm/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="muscle.L1_left.activation" valueReference="29" description="activation of muscle L1_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="node.L5.z_dot" valueReference="29" description="lateral velocity dZ/dt of node L5, from the plant" causality="input" variability="continuous">
+      <Real unit="mm/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="muscle.L1_right.activation" valueReference="30" description="activation of muscle L1_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L1_left.activation" valueReference="30" description="activation of muscle L1_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="muscle.L2_left.activation" valueReference="31" description="activation of muscle L2_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L1_right.activation" valueReference="31" description="activation of muscle L1_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="muscle.L2_right.activation" valueReference="32" description="activation of muscle L2_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L2_left.activation" valueReference="32" description="activation of muscle L2_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="muscle.L3_left.activation" valueReference="33" description="activation of muscle L3_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L2_right.activation" valueReference="33" description="activation of muscle L2_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="muscle.L3_right.activation" valueReference="34" description="activation of muscle L3_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L3_left.activation" valueReference="34" description="activation of muscle L3_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="muscle.L4_left.activation" valueReference="35" description="activation of muscle L4_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L3_right.activation" valueReference="35" description="activation of muscle L3_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="muscle.L4_right.activation" valueReference="36" description="activation of muscle L4_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L4_left.activation" valueReference="36" description="activation of muscle L4_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="muscle.L5_left.activation" valueReference="37" description="activation of muscle L5_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L4_right.activation" valueReference="37" description="activation of muscle L4_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="muscle.L5_right.activation" valueReference="38" description="activation of muscle L5_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L5_left.activation" valueReference="38" description="activation of muscle L5_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="controller.L1_left.r_e" valueReference="39" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L1_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm"/>
+    <ScalarVariable name="muscle.L5_right.activation" valueReference="39" description="activation of muscle L5_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="controller.L1_left.error_integral" valueReference="40" description="error integral int(e) dt of muscle L1_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm.s"/>
+    <ScalarVariable name="controller.L1_left.r_e" valueReference="40" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L1_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="controller.L1_left.cost" valueReference="41" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L1_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="controller.L1_left.error_integral" valueReference="41" description="error integral int(e) dt of muscle L1_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="controller.L1_right.r_e" valueReference="42" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L1_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm"/>
+    <ScalarVariable name="controller.L1_left.cost" valueReference="42" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L1_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="controller.L1_right.error_integral" valueReference="43" description="error integral int(e) dt of muscle L1_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm.s"/>
+    <ScalarVariable name="controller.L1_right.r_e" valueReference="43" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L1_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="controller.L1_right.cost" valueReference="44" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L1_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="controller.L1_right.error_integral" valueReference="44" description="error integral int(e) dt of muscle L1_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="controller.L2_left.r_e" valueReference="45" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L2_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm"/>
+    <ScalarVariable name="controller.L1_right.cost" valueReference="45" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L1_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="controller.L2_left.error_integral" valueReference="46" description="error integral int(e) dt of muscle L2_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm.s"/>
+    <ScalarVariable name="controller.L2_left.r_e" valueReference="46" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L2_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="controller.L2_left.cost" valueReference="47" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L2_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="controller.L2_left.error_integral" valueReference="47" description="error integral int(e) dt of muscle L2_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="controller.L2_right.r_e" valueReference="48" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L2_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm"/>
+    <ScalarVariable name="controller.L2_left.cost" valueReference="48" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L2_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="controller.L2_right.error_integral" valueReference="49" description="error integral int(e) dt of muscle L2_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm.s"/>
+    <ScalarVariable name="controller.L2_right.r_e" valueReference="49" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L2_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="controller.L2_right.cost" valueReference="50" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L2_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="controller.L2_right.error_integral" valueReference="50" description="error integral int(e) dt of muscle L2_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="controller.L3_left.r_e" valueReference="51" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L3_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm"/>
+    <ScalarVariable name="controller.L2_right.cost" valueReference="51" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L2_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="controller.L3_left.error_integral" valueReference="52" description="error integral int(e) dt of muscle L3_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm.s"/>
+    <ScalarVariable name="controller.L3_left.r_e" valueReference="52" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L3_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="controller.L3_left.cost" valueReference="53" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L3_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="controller.L3_left.error_integral" valueReference="53" description="error integral int(e) dt of muscle L3_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="controller.L3_right.r_e" valueReference="54" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L3_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm"/>
+    <ScalarVariable name="controller.L3_left.cost" valueReference="54" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L3_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="controller.L3_right.error_integral" valueReference="55" description="error integral int(e) dt of muscle L3_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm.s"/>
+    <ScalarVariable name="controller.L3_right.r_e" valueReference="55" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L3_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="controller.L3_right.cost" valueReference="56" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L3_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="controller.L3_right.error_integral" valueReference="56" description="error integral int(e) dt of muscle L3_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="controller.L4_left.r_e" valueReference="57" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L4_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm"/>
+    <ScalarVariable name="controller.L3_right.cost" valueReference="57" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L3_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="controller.L4_left.error_integral" valueReference="58" description="error integral int(e) dt of muscle L4_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm.s"/>
+    <ScalarVariable name="controller.L4_left.r_e" valueReference="58" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L4_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="controller.L4_left.cost" valueReference="59" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L4_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="controller.L4_left.error_integral" valueReference="59" description="error integral int(e) dt of muscle L4_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="controller.L4_right.r_e" valueReference="60" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L4_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm"/>
+    <ScalarVariable name="controller.L4_left.cost" valueReference="60" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L4_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="controller.L4_right.error_integral" valueReference="61" description="error integral int(e) dt of muscle L4_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm.s"/>
+    <ScalarVariable name="controller.L4_right.r_e" valueReference="61" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L4_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="controller.L4_right.cost" valueReference="62" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L4_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="controller.L4_right.error_integral" valueReference="62" description="error integral int(e) dt of muscle L4_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="controller.L5_left.r_e" valueReference="63" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L5_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm"/>
-    </ScalarVariable>
-    <!-- index 65 -->
-    <ScalarVariable name="controller.L5_left.error_integral" valueReference="64" description="error integral int(e) dt of muscle L5_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm.s"/>
-    </ScalarVariable>
-    <!-- index 66 -->
-    <ScalarVariable name="controller.L5_left.cost" valueReference="65" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L5_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="controller.L4_right.cost" valueReference="63" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L4_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 67 -->
-    <ScalarVariable name="controller.L5_right.r_e" valueReference="66" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L5_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+    <!-- index 65 -->
+    <ScalarVariable name="controller.L5_left.r_e" valueReference="64" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L5_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm"/>
     </ScalarVariable>
-    <!-- index 68 -->
-    <ScalarVariable name="controller.L5_right.error_integral" valueReference="67" description="error integral int(e) dt of muscle L5_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+    <!-- index 66 -->
+    <ScalarVariable name="controller.L5_left.error_integral" valueReference="65" description="error integral int(e) dt of muscle L5_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm.s"/>
     </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="controller.L5_left.cost" valueReference="66" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L5_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="controller.L5_right.r_e" valueReference="67" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L5_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
+    </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="controller.L5_right.cost" valueReference="68" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L5_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="controller.L5_right.error_integral" valueReference="68" description="error integral int(e) dt of muscle L5_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="controller.L5_right.cost" valueReference="69" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L5_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="30"/>
       <Unknown index="31"/>
       <Unknown index="32"/>
       <Unknown index="33"/>
@@ -353,9 +356,9 @@
       <Unknown index="67"/>
       <Unknown index="68"/>
       <Unknown index="69"/>
+      <Unknown index="70"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="30"/>
       <Unknown index="31"/>
       <Unknown index="32"/>
       <Unknown index="33"/>
@@ -395,6 +398,7 @@
       <Unknown index="67"/>
       <Unknown index="68"/>
       <Unknown index="69"/>
+      <Unknown index="70"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -17,9 +17,22 @@ impl ErrorSignals {
             error_rate_mm_per_s: -z_dot_mm_per_s,
         }
     }
+
+    /// The signals the critic sees (decided): e clipped to ±`error_limit_mm` (e_c, mm) and ė to
+    /// ±`error_rate_scale_mm_per_s` (ė_s, the network's rate scale, mm/s). One sample with a large error
+    /// (e.g. a master that starts every connector at 0.0) then moves the weights by at most
+    /// η k_e h1 (h1 e_c + h2 ė_s + h3 |∫ē|) φ per second instead of a rate proportional to the raw error.
+    pub fn saturated(&self, error_limit_mm: f64, error_rate_scale_mm_per_s: f64) -> Self {
+        ErrorSignals {
+            error_mm: self.error_mm.clamp(-error_limit_mm, error_limit_mm),
+            error_rate_mm_per_s: self
+                .error_rate_mm_per_s
+                .clamp(-error_rate_scale_mm_per_s, error_rate_scale_mm_per_s),
+        }
+    }
 }
 
-/// Weights of the critic r_e = h1 e + h2 ė + h3 ∫e.
+/// Weights of the critic r_e = h1 e + h2 ė + h3 ∫e (the controller passes the saturated signals).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CriticGains {
     /// h1 (1).

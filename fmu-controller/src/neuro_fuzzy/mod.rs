@@ -1,7 +1,8 @@
 //! The paper's controller: ten SISO fuzzy neuro-controllers with emotional-learning critics (Eqs. 5-10).
 //!
 //! For the muscle at node L_i on side s: e = Z_target − Z (mm), ė = −Ż (mm/s), ∫e (mm·s);
-//! r_e = h1 e + h2 ė + h3 ∫e; r_α = |α|; α = Σ w_i φ_i(ê, ė̂) from a zero-order Takagi-Sugeno network
+//! r_e = h1 ē + h2 ė̄ + h3 ∫ē with the critic's saturated signals ē = clip(e, ±e_c), ė̄ = clip(ė, ±ė_s)
+//! ([`critic::ErrorSignals::saturated`]); r_α = |α|; α = Σ w_i φ_i(ê, ė̂) from a zero-order Takagi-Sugeno network
 //! ([`network`]); the weights follow ẇ_i = η (k_e h1 r_e j − k_α α) φ_i ([`learning`]), are projected onto
 //! [0, 1] after every step, and start at 0. j = +1 for `_right`, −1 for `_left`
 //! ([`crate::names::Side::jacobian_sign`]).
@@ -31,7 +32,7 @@ use serde::{Deserialize, Serialize};
 pub struct MuscleState {
     /// Rule weights w_i (1, each in [0, 1]), rule (a, b) at index a·n + b.
     pub weights: Vec<f64>,
-    /// ∫e dt of the muscle's node (mm·s).
+    /// ∫ē dt of the muscle's node, ē = clip(e, ±e_c) the critic's saturated error (mm·s).
     pub error_integral_mm_s: f64,
 }
 
@@ -59,9 +60,9 @@ impl NeuroFuzzyState {
 /// Diagnostic signals of one muscle's controller.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct MuscleDiagnostics {
-    /// The critic r_e = h1 e + h2 ė + h3 ∫e (mm).
+    /// The critic r_e = h1 ē + h2 ė̄ + h3 ∫ē on the saturated signals (mm).
     pub r_e_mm: f64,
-    /// ∫e (mm·s).
+    /// ∫ē, the integral of the critic's saturated error (mm·s).
     pub error_integral_mm_s: f64,
     /// The cost E of Eq. 5 (1).
     pub cost: f64,
@@ -179,6 +180,15 @@ impl NeuroFuzzyController {
         &self.network
     }
 
+    /// The critic's view of e and ė for muscle `muscle`: [`Self::error_signals`] clipped to the critic's
+    /// error limit ±e_c (mm) and the network's rate scale ±ė_s (mm/s) ([`ErrorSignals::saturated`]).
+    pub fn critic_signals(&self, m: &Measurement, muscle: usize) -> ErrorSignals {
+        self.error_signals(m, muscle).saturated(
+            self.params.critic_error_limit_mm,
+            self.params.error_rate_scale_mm_per_s,
+        )
+    }
+
     /// e and ė of muscle `muscle`'s node for measurement `m`.
     pub fn error_signals(&self, m: &Measurement, muscle: usize) -> ErrorSignals {
         let level = level_of_muscle(muscle);
@@ -207,7 +217,7 @@ impl NeuroFuzzyController {
                 .network
                 .firing_strengths(s.error_mm, s.error_rate_mm_per_s);
             let alpha = activation(&unit.weights, &phi);
-            let r_e = gains.error_critic(&s, unit.error_integral_mm_s);
+            let r_e = gains.error_critic(&self.critic_signals(m, muscle), unit.error_integral_mm_s);
             let k_e = self.params.k_e_per_mm2[level_of_muscle(muscle)];
             MuscleDiagnostics {
                 r_e_mm: r_e,
@@ -233,7 +243,7 @@ impl NeuroFuzzyController {
         let alpha = activation(&unit.weights, &phi);
         let r_e = self
             .critic_gains()
-            .error_critic(&s, unit.error_integral_mm_s);
+            .error_critic(&self.critic_signals(m, muscle), unit.error_integral_mm_s);
         Ok(self.weight_rule(muscle).weight_rates(r_e, alpha, &phi))
     }
 }
@@ -255,20 +265,21 @@ impl Controller for NeuroFuzzyController {
         let gains = self.critic_gains();
         for muscle in 0..N_MUSCLES {
             let s = self.error_signals(m, muscle);
+            let seen = self.critic_signals(m, muscle);
             let phi = self
                 .network
                 .firing_strengths(s.error_mm, s.error_rate_mm_per_s);
             let rule = self.weight_rule(muscle);
             let unit = &mut self.state.muscles[muscle];
             let alpha = activation(&unit.weights, &phi);
-            let r_e = gains.error_critic(&s, unit.error_integral_mm_s);
+            let r_e = gains.error_critic(&seen, unit.error_integral_mm_s);
             let phi_norm2: f64 = phi.iter().map(|p| p * p).sum();
-            let g = rule.step_displacement(r_e, alpha, s.error_mm, phi_norm2, h_s);
+            let g = rule.step_displacement(r_e, alpha, seen.error_mm, phi_norm2, h_s);
             for (w, p) in unit.weights.iter_mut().zip(&phi) {
                 *w += g * p;
             }
             project_unit(&mut unit.weights);
-            unit.error_integral_mm_s += s.error_mm * h_s;
+            unit.error_integral_mm_s += seen.error_mm * h_s;
         }
         Ok(())
     }

@@ -8,7 +8,8 @@ use serde::{Deserialize, Serialize};
 /// Every constant of the ten SISO neuro-fuzzy controllers.
 ///
 /// Paper (Eq. 10 and the text below it): h1 = h2 = h3 = 2, k_α = 0.2, k_e = 15, 7, 2.5, 1, 0.1 for L1..L5,
-/// errors in mm. Decided (the network design is unpublished): η, e_s, ė_s, n, σ; targets = Table 2.
+/// errors in mm. Decided (the network design is unpublished): η, e_s, ė_s, n, σ, the critic's error limit;
+/// targets = Table 2.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct NeuroFuzzyParams {
     /// Target Z of L1..L5 (mm); default Table 2.
@@ -29,6 +30,15 @@ pub struct NeuroFuzzyParams {
     pub error_scale_mm: f64,
     /// ė_s, error-rate scale: ė̂ = clip(ė / ė_s, −1, 1) (mm/s).
     pub error_rate_scale_mm_per_s: f64,
+    /// The critic's error limit e_c (mm): the critic r_e = h1 ē + h2 ė̄ + h3 ∫ē and the integral use
+    /// ē = clip(e, ±e_c) and ė̄ = clip(ė, ±ė_s), so one sample with a large error (a master that starts
+    /// every connector at 0.0 shows the L1 controller e = 10 mm) moves the weights by at most
+    /// η k_e h1 (h1 e_c + h2 ė_s + h3 |∫e|) φ per second. Default 0.5 mm (decided, by
+    /// `examples/search_defaults.rs`): above the closed-loop transients (peak |e| 0.086 mm, so they are
+    /// unchanged) and small enough that a zero-input first step leaves no co-activation (raw error:
+    /// a limit cycle of the L1 pair, ~840 N peak to peak; e_c = e_s = 2 mm: co-activation 2.4e-3 at 20 s
+    /// in case 5; 1 mm: 4.0e-4; 0.5 mm: 1.9e-4).
+    pub critic_error_limit_mm: f64,
     /// n, membership functions per input (n × n rules). Default 2 (decided): centres at −1 and +1, see
     /// `membership_width`.
     pub membership_count: usize,
@@ -54,6 +64,7 @@ impl Default for NeuroFuzzyParams {
             eta_per_s: 1.0,
             error_scale_mm: 2.0,
             error_rate_scale_mm_per_s: 20.0,
+            critic_error_limit_mm: 0.5,
             membership_count: 2,
             membership_width: 0.2,
         }
@@ -84,7 +95,7 @@ const TARGET_DOC: &str =
     "target lateral coordinate Z of the node (decided: Table 2, the paper's target posture)";
 const K_E_DOC: &str = "k_e, weight of the kinematic cost E_e = k_e r_e^2 / 2 of Eq. 5 (paper: 15, 7, 2.5, 1, 0.1 for L1..L5)";
 
-static SPECS: [ParamSpec; 19] = [
+static SPECS: [ParamSpec; 20] = [
     real("target.L1.z", "mm", -100.0, 100.0, 10.0, TARGET_DOC),
     real("target.L2.z", "mm", -100.0, 100.0, 6.2, TARGET_DOC),
     real("target.L3.z", "mm", -100.0, 100.0, 3.0, TARGET_DOC),
@@ -151,6 +162,14 @@ static SPECS: [ParamSpec; 19] = [
         20.0,
         "de/dt scale: the error rate maps to the network input clip(de/dt / scale, -1, 1) (decided)",
     ),
+    real(
+        "controller.critic_error_limit",
+        "mm",
+        1.0e-6,
+        1.0e3,
+        0.5,
+        "e_c, the critic r_e = h1 e + h2 de/dt + h3 int(e) and its integral see e clipped to +-e_c and de/dt clipped to +-error_rate_scale, so one sample with a large error (e.g. connectors starting at 0.0) cannot make a large weight step (decided 0.5: above the closed-loop transients, no co-activation after a zero-input first step)",
+    ),
     ParamSpec {
         name: "controller.membership_count",
         unit: "1",
@@ -199,6 +218,7 @@ impl NeuroFuzzyParams {
             "controller.eta" => &mut self.eta_per_s,
             "controller.error_scale" => &mut self.error_scale_mm,
             "controller.error_rate_scale" => &mut self.error_rate_scale_mm_per_s,
+            "controller.critic_error_limit" => &mut self.critic_error_limit_mm,
             "controller.membership_width" => &mut self.membership_width,
             _ => return Err(ControllerError::UnknownParameter { name: name.into() }),
         })

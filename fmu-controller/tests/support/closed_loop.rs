@@ -99,6 +99,34 @@ pub fn run_perturbed(
     extra_load_n: &dyn Fn(f64) -> [f64; 5],
     exchange: Exchange,
 ) -> LoopResult {
+    run_disturbed(
+        params,
+        controller,
+        targets_mm,
+        h_s,
+        t_end_s,
+        extra_load_n,
+        exchange,
+        0,
+    )
+}
+
+/// As [`run_perturbed`], with a disturbed start: over the first `zero_input_steps` steps the controller's
+/// inputs are 0.0 (Z = 0 mm, Ż = 0 mm/s at every node) for both its output and its `step`, as with a
+/// master that starts every connector at 0.0 (fmpy's `simulate_ssp`): the controller then sees
+/// e = Z_target (10 mm at L1, Table 2) instead of about 0. In the Jacobi order the first real
+/// measurement reaches the plant one step later, as usual.
+#[allow(clippy::too_many_arguments)]
+pub fn run_disturbed(
+    params: PlantParams,
+    controller: &mut dyn Controller,
+    targets_mm: [f64; 5],
+    h_s: f64,
+    t_end_s: f64,
+    extra_load_n: &dyn Fn(f64) -> [f64; 5],
+    exchange: Exchange,
+    zero_input_steps: usize,
+) -> LoopResult {
     let plant = Plant::new(params).expect("valid plant parameters");
     let mut state = plant.initial_state();
     let mut inputs = PlantInputs {
@@ -129,9 +157,21 @@ pub fn run_perturbed(
         .unwrap_or(0);
     let tail_from = steps.saturating_sub((1.0 / h_s).round() as usize);
     let delayed = exchange == Exchange::Jacobi;
-    let mut previous = measurement(&plant, &state, &inputs);
+    let zero = Measurement {
+        z_mm: [0.0; 5],
+        z_dot_mm_per_s: [0.0; 5],
+    };
+    let mut previous = if zero_input_steps > 0 {
+        zero
+    } else {
+        measurement(&plant, &state, &inputs)
+    };
     for k in 0..steps {
-        let m = measurement(&plant, &state, &inputs);
+        let m = if k < zero_input_steps {
+            zero
+        } else {
+            measurement(&plant, &state, &inputs)
+        };
         let shown = if delayed { previous } else { m };
         previous = m;
         inputs.activation = controller.activations(&shown).expect("finite measurement");
