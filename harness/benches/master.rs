@@ -140,12 +140,7 @@ fn spine_case(dist: &Path, algorithm: Algorithm) -> Option<(f64, f64)> {
         );
         return None;
     }
-    // 50 kg vertebrae: with the plant's default 1 kg the neuro-fuzzy loop is unstable at 1 ms.
-    let mass = harness::ssp::ParameterBinding {
-        target: Endpoint::parse("plant.mass.vertebra").unwrap(),
-        value: "0.05".into(),
-    };
-    let system = spine_system(&plant, &controller, vec![mass]);
+    let system = spine_system(&plant, &controller, vec![]);
     let mut e = experiment(20_000, 10);
     e.algorithm = algorithm;
     let setup = Instant::now();
