@@ -16,9 +16,9 @@ What fmpy's SSP support does and does not do, and how the test copes:
   muscles, applied to all ten: the node positions, hence muscle lengths, agree to 0.05 mm).
 - Case 3 is issue 7's case; case 4 (a load on a lower level) is run too, as it costs ≈ 4 s.
 
-Measured at 3e13564 (the FMUs' defaults) this fails: fmpy's zero inputs at t = 0 show the controller a
-10 mm error at L1 for one step, which sends the loop into a sustained limit cycle of the L1 muscle
-pair (case 3: 820 N from spine-cosim and from the statics; case 4: 13 N); see harness/python/README.md.
+At 3e13564 this failed: fmpy's zero inputs at t = 0 showed the controller a 10 mm error at L1 for one
+step, which sent the loop into a limit cycle of the L1 pair (820 N in case 3). Since 897126f the
+controller's critic saturates the error at `controller.critic_error_limit` (0.5 mm), and this holds.
 """
 
 from __future__ import annotations
@@ -57,16 +57,6 @@ def pack(directory: Path) -> Path:
     return archive
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=AssertionError,
-    reason=(
-        "known defect of the neuro-fuzzy defaults (n = 2, sigma = 0.2), not of fmpy: simulate_ssp starts "
-        "every connector at 0.0, the controller sees a 10 mm error at L1 for one 1 ms step, and the loop "
-        "falls into a sustained limit cycle of the L1 pair (case 3: 820 N from the statics; case 4: 13 N) "
-        "while the posture holds within 0.05 mm; strict, so a fix turns this red until the marker goes"
-    ),
-)
 @pytest.mark.parametrize("case", [3, 4])
 def test_simulate_ssp_converges_to_the_statics(case, tmp_path):
     if not SSD.is_file():

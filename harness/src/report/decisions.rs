@@ -84,6 +84,9 @@ pub fn note_of(field: &str) -> &'static str {
         "error_scale_mm" | "error_rate_scale_mm_per_s" => {
             "decided: input normalisation of the fuzzy network (paper unpublished)"
         }
+        "critic_error_limit_mm" => {
+            "decided: the critic's error and error rate saturated (e at ±e_c, ė at ±ė_s), so one bad sample cannot throw the learning into another attractor"
+        }
         "membership_count" | "membership_width" => {
             "decided: n × n Gaussian memberships, zero-order Takagi-Sugeno (paper unpublished)"
         }
