@@ -78,11 +78,9 @@ pub fn run(args: &ReproduceArgs, out: &mut dyn Write) -> anyhow::Result<()> {
         ));
     }
     rep.info.wall_time_s = Some(started.elapsed().as_secs_f64());
-    rep.info.notes.push(
-        "wall time covers the analyses and runs, not the figure rendering; the Fig. 7 \
-         perturbation is not wired into `reproduce` yet"
-            .into(),
-    );
+    rep.info
+        .notes
+        .push("wall time covers the analyses and runs, not the figure rendering".into());
     let written = write_report(&rep, &args.out)
         .with_context(|| format!("writing the report into {}", args.out.display()))?;
     writeln!(out, "report:  {}", written.report.display())?;
