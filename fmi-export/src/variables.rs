@@ -194,7 +194,54 @@ pub struct Variable<M> {
     pub kind: Kind<M>,
 }
 
+/// Causality, variability and `initial` of one kind of variable, as the FMI 2.0 rules pair them.
+#[derive(Clone, Copy)]
+struct Role {
+    causality: Causality,
+    variability: Variability,
+    initial: Option<Initial>,
+}
+
+impl Role {
+    const CONTINUOUS_OUTPUT: Role = Role {
+        causality: Causality::Output,
+        variability: Variability::Continuous,
+        initial: Some(Initial::Calculated),
+    };
+    const DISCRETE_OUTPUT: Role = Role {
+        causality: Causality::Output,
+        variability: Variability::Discrete,
+        initial: Some(Initial::Calculated),
+    };
+    const CONTINUOUS_INPUT: Role = Role {
+        causality: Causality::Input,
+        variability: Variability::Continuous,
+        initial: None,
+    };
+    const FIXED_PARAMETER: Role = Role {
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+    };
+}
+
 impl<M> Variable<M> {
+    fn with_role(
+        name: impl Into<String>,
+        description: impl Into<String>,
+        role: Role,
+        kind: Kind<M>,
+    ) -> Self {
+        Variable {
+            name: name.into(),
+            description: description.into(),
+            causality: role.causality,
+            variability: role.variability,
+            initial: role.initial,
+            kind,
+        }
+    }
+
     /// A Real output (continuous, initial = calculated), e.g. a displacement in mm.
     pub fn real_output(
         name: impl Into<String>,
@@ -202,20 +249,18 @@ impl<M> Variable<M> {
         unit: Unit,
         get: impl Fn(&M) -> f64 + Send + Sync + 'static,
     ) -> Self {
-        Variable {
-            name: name.into(),
-            description: description.into(),
-            causality: Causality::Output,
-            variability: Variability::Continuous,
-            initial: Some(Initial::Calculated),
-            kind: Kind::Real {
+        Self::with_role(
+            name,
+            description,
+            Role::CONTINUOUS_OUTPUT,
+            Kind::Real {
                 unit: Some(unit),
                 min: None,
                 max: None,
                 get: Box::new(get),
                 set: None,
             },
-        }
+        )
     }
 
     /// A Real input (continuous; its start value is the getter's value on a new model).
@@ -226,20 +271,18 @@ impl<M> Variable<M> {
         get: impl Fn(&M) -> f64 + Send + Sync + 'static,
         set: impl Fn(&mut M, f64) -> Result<(), String> + Send + Sync + 'static,
     ) -> Self {
-        Variable {
-            name: name.into(),
-            description: description.into(),
-            causality: Causality::Input,
-            variability: Variability::Continuous,
-            initial: None,
-            kind: Kind::Real {
+        Self::with_role(
+            name,
+            description,
+            Role::CONTINUOUS_INPUT,
+            Kind::Real {
                 unit: Some(unit),
                 min: None,
                 max: None,
                 get: Box::new(get),
                 set: Some(Box::new(set)),
             },
-        }
+        )
     }
 
     /// A Real parameter (fixed, initial = exact; start = the getter's value on a new model).
@@ -250,20 +293,18 @@ impl<M> Variable<M> {
         get: impl Fn(&M) -> f64 + Send + Sync + 'static,
         set: impl Fn(&mut M, f64) -> Result<(), String> + Send + Sync + 'static,
     ) -> Self {
-        Variable {
-            name: name.into(),
-            description: description.into(),
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: Some(Initial::Exact),
-            kind: Kind::Real {
+        Self::with_role(
+            name,
+            description,
+            Role::FIXED_PARAMETER,
+            Kind::Real {
                 unit: Some(unit),
                 min: None,
                 max: None,
                 get: Box::new(get),
                 set: Some(Box::new(set)),
             },
-        }
+        )
     }
 
     /// An Integer parameter (fixed, initial = exact).
@@ -273,19 +314,17 @@ impl<M> Variable<M> {
         get: impl Fn(&M) -> i32 + Send + Sync + 'static,
         set: impl Fn(&mut M, i32) -> Result<(), String> + Send + Sync + 'static,
     ) -> Self {
-        Variable {
-            name: name.into(),
-            description: description.into(),
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: Some(Initial::Exact),
-            kind: Kind::Integer {
+        Self::with_role(
+            name,
+            description,
+            Role::FIXED_PARAMETER,
+            Kind::Integer {
                 min: None,
                 max: None,
                 get: Box::new(get),
                 set: Some(Box::new(set)),
             },
-        }
+        )
     }
 
     /// A Boolean parameter (fixed, initial = exact).
@@ -295,17 +334,15 @@ impl<M> Variable<M> {
         get: impl Fn(&M) -> bool + Send + Sync + 'static,
         set: impl Fn(&mut M, bool) -> Result<(), String> + Send + Sync + 'static,
     ) -> Self {
-        Variable {
-            name: name.into(),
-            description: description.into(),
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: Some(Initial::Exact),
-            kind: Kind::Boolean {
+        Self::with_role(
+            name,
+            description,
+            Role::FIXED_PARAMETER,
+            Kind::Boolean {
                 get: Box::new(get),
                 set: Some(Box::new(set)),
             },
-        }
+        )
     }
 
     /// A String parameter (fixed, initial = exact).
@@ -315,17 +352,15 @@ impl<M> Variable<M> {
         get: impl Fn(&M) -> String + Send + Sync + 'static,
         set: impl Fn(&mut M, String) -> Result<(), String> + Send + Sync + 'static,
     ) -> Self {
-        Variable {
-            name: name.into(),
-            description: description.into(),
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: Some(Initial::Exact),
-            kind: Kind::String {
+        Self::with_role(
+            name,
+            description,
+            Role::FIXED_PARAMETER,
+            Kind::String {
                 get: Box::new(get),
                 set: Some(Box::new(set)),
             },
-        }
+        )
     }
 
     /// An Integer output (discrete, initial = calculated).
@@ -334,19 +369,17 @@ impl<M> Variable<M> {
         description: impl Into<String>,
         get: impl Fn(&M) -> i32 + Send + Sync + 'static,
     ) -> Self {
-        Variable {
-            name: name.into(),
-            description: description.into(),
-            causality: Causality::Output,
-            variability: Variability::Discrete,
-            initial: Some(Initial::Calculated),
-            kind: Kind::Integer {
+        Self::with_role(
+            name,
+            description,
+            Role::DISCRETE_OUTPUT,
+            Kind::Integer {
                 min: None,
                 max: None,
                 get: Box::new(get),
                 set: None,
             },
-        }
+        )
     }
 
     /// A Boolean output (discrete, initial = calculated).
@@ -355,17 +388,15 @@ impl<M> Variable<M> {
         description: impl Into<String>,
         get: impl Fn(&M) -> bool + Send + Sync + 'static,
     ) -> Self {
-        Variable {
-            name: name.into(),
-            description: description.into(),
-            causality: Causality::Output,
-            variability: Variability::Discrete,
-            initial: Some(Initial::Calculated),
-            kind: Kind::Boolean {
+        Self::with_role(
+            name,
+            description,
+            Role::DISCRETE_OUTPUT,
+            Kind::Boolean {
                 get: Box::new(get),
                 set: None,
             },
-        }
+        )
     }
 
     /// Make a parameter tunable (settable between steps). The model must apply such changes itself.
