@@ -89,6 +89,16 @@ impl Evaluated {
     }
 }
 
+impl MuscleDiagnostics {
+    /// All signals zero, to be overwritten.
+    const ZERO: MuscleDiagnostics = MuscleDiagnostics {
+        r_e_mm: 0.0,
+        error_integral_mm_s: 0.0,
+        cost: 0.0,
+        activation: 0.0,
+    };
+}
+
 /// Ten SISO neuro-fuzzy controllers with their parameters and learned state.
 #[derive(Clone, Debug)]
 pub struct NeuroFuzzyController {
@@ -275,12 +285,13 @@ impl NeuroFuzzyController {
         activation_of: impl Fn(usize) -> f64,
     ) -> [MuscleDiagnostics; N_MUSCLES] {
         let gains = self.critic_gains();
-        std::array::from_fn(|muscle| {
+        let mut diagnostics = [MuscleDiagnostics::ZERO; N_MUSCLES];
+        for (muscle, d) in diagnostics.iter_mut().enumerate() {
             let level = level_of_muscle(muscle);
             let unit = &self.state.muscles[muscle];
             let alpha = activation_of(muscle);
             let r_e = gains.error_critic(&self.critic_signals(m, muscle), unit.error_integral_mm_s);
-            MuscleDiagnostics {
+            *d = MuscleDiagnostics {
                 r_e_mm: r_e,
                 error_integral_mm_s: unit.error_integral_mm_s,
                 cost: critic::cost(
@@ -290,8 +301,9 @@ impl NeuroFuzzyController {
                     alpha,
                 ),
                 activation: alpha,
-            }
-        })
+            };
+        }
+        diagnostics
     }
 
     /// ẇ = −η ∂E/∂w (1/s) of muscle `muscle` (< 10, else panics) at the current state and measurement `m`.

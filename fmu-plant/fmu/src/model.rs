@@ -55,9 +55,10 @@ impl SpinePlant {
         self.outputs_changed();
     }
 
-    /// Mark the outputs stale after an input changed.
+    /// Mark the outputs that depend on the inputs stale after an input changed: the muscle
+    /// outputs (the node outputs are those of the state alone).
     pub(crate) fn input_changed(&mut self) {
-        self.outputs_changed();
+        self.loads.take();
     }
 
     /// Mark every output stale.
