@@ -8,7 +8,10 @@
 //!
 //! Newton reuses work: the factorised iteration matrix is kept (in the plant's workspace) across
 //! iterations and steps and refreshed only when the residual stops contracting fast (modified
-//! Newton with automatic refresh); convergence is always judged on the true residual.
+//! Newton with automatic refresh); convergence is always judged on the true residual. A refresh
+//! only records where the matrix is to be built; it is assembled and factorised when a Newton
+//! iteration first needs it, so a sub-step whose predictor is accepted factorises nothing (and
+//! the matrix, when built, is the one an immediate refresh would have built, bit for bit).
 
 use serde::{Deserialize, Serialize};
 
@@ -120,8 +123,11 @@ pub(crate) struct Workspace {
     r: Vec<f64>,
     cv: Vec<f64>,
     jac: BandMatrix,
-    /// Whether `jac` holds a factorisation built at `key_*`.
+    /// Whether `key_*` name the iteration matrix to use (and it was not found singular).
     key_valid: bool,
+    /// Whether `jac` holds the factorisation of the matrix at `key_*` (else it is still to be
+    /// built there, when an iteration first needs it).
+    factorised: bool,
     key_u: Vec<f64>,
     key_v: Vec<f64>,
     key_act: [f64; N_MUSCLES],
@@ -143,6 +149,7 @@ impl Workspace {
             cv: vec![0.0; n],
             jac: BandMatrix::new(n, HALF_BANDWIDTH, HALF_BANDWIDTH),
             key_valid: false,
+            factorised: false,
             key_u: vec![0.0; n],
             key_v: vec![0.0; n],
             key_act: [0.0; N_MUSCLES],
@@ -160,6 +167,26 @@ impl Workspace {
             && same(&self.key_act, &key.activation)
             && same(&self.key_u, &key.displacement)
             && same(&self.key_v, &key.velocity)
+    }
+
+    /// Makes the current iterate (ua, va) with `act` and `h` the key of the iteration matrix,
+    /// to be built there when an iteration first needs it.
+    fn defer_matrix_here(&mut self, act: &[f64; N_MUSCLES], h: f64) {
+        self.key_u.copy_from_slice(&self.ua);
+        self.key_v.copy_from_slice(&self.va);
+        self.key_act = *act;
+        self.key_h = h;
+        self.key_valid = true;
+        self.factorised = false;
+    }
+
+    /// Whether the key is the current iterate (ua, va) with `act` and `h` (bitwise).
+    fn key_is_current(&self, act: &[f64; N_MUSCLES], h: f64) -> bool {
+        let same = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
+        self.key_h.to_bits() == h.to_bits()
+            && same(&self.key_act, act)
+            && same(&self.key_u, &self.ua)
+            && same(&self.key_v, &self.va)
     }
 
     /// Whether the held matrix is usable for a sub-step of size h.
@@ -345,7 +372,10 @@ impl Plant {
                     report.tangent_updates += 1;
                 }
             }
-            _ => ws.key_valid = false,
+            _ => {
+                ws.key_valid = false;
+                ws.factorised = false;
+            }
         }
     }
 
@@ -478,9 +508,11 @@ impl Plant {
             // Kinematics of the iterate and α-point quantities.
             Self::kinematics(ws, h, af, g, b);
             let refresh = !ws.usable_for(h) || stale_iters >= 6;
-            self.residual(ws, act, extra, t_alpha, refresh, h);
+            self.residual(ws, act, extra, t_alpha, false, h);
             report.residual_evaluations += 1;
-            report.tangent_updates += refresh as usize;
+            if refresh {
+                ws.defer_matrix_here(act, h);
+            }
             let norm = inf_norm(&ws.r);
             if !norm.is_finite() {
                 return Err(StepFailure::Newton { residual: norm });
@@ -500,14 +532,15 @@ impl Plant {
             }
             if !refresh && norm > 0.25 * prev_norm {
                 // Stale matrix contracting too slowly: rebuild at this iterate.
-                self.residual(ws, act, extra, t_alpha, true, h);
-                report.residual_evaluations += 1;
-                report.tangent_updates += 1;
+                ws.defer_matrix_here(act, h);
                 stale_iters = 0;
             } else if !refresh {
                 stale_iters += 1;
             } else {
                 stale_iters = 0;
+            }
+            if !ws.factorised {
+                self.factorise_deferred(ws, act, extra, t_alpha, h, report);
             }
             if !ws.usable_for(h) {
                 return Err(StepFailure::Newton { residual: norm });
@@ -528,6 +561,46 @@ impl Plant {
         Err(StepFailure::Newton {
             residual: prev_norm,
         })
+    }
+
+    /// Builds the deferred iteration matrix (`key_*`, not yet factorised) before an iteration
+    /// uses it, leaving ws.r the residual at the current iterate. At the current iterate (the
+    /// refresh of this iteration) one assembly with the tangent recomputes the same residual;
+    /// at an earlier point (a key carried over from a sub-step that needed no iteration) the
+    /// matrix is rebuilt there and the current residual assembled again. A singular matrix at an
+    /// earlier point is replaced by one at the current iterate, as an immediate refresh there.
+    fn factorise_deferred(
+        &self,
+        ws: &mut Workspace,
+        act: &[f64; N_MUSCLES],
+        extra: &[f64; N_LEVELS],
+        t_alpha: f64,
+        h: f64,
+        report: &mut StepReport,
+    ) {
+        if ws.key_is_current(act, h) {
+            self.residual(ws, act, extra, t_alpha, true, h);
+            report.residual_evaluations += 1;
+            report.tangent_updates += 1;
+            return;
+        }
+        ws.ua.copy_from_slice(&ws.key_u);
+        ws.va.copy_from_slice(&ws.key_v);
+        let (key_act, key_h) = (ws.key_act, ws.key_h);
+        self.residual(ws, &key_act, &[0.0; N_LEVELS], 0.0, true, key_h);
+        report.residual_evaluations += 1;
+        report.tangent_updates += 1;
+        let GeneralisedAlpha {
+            alpha_f: af,
+            gamma: g,
+            beta: b,
+            ..
+        } = self.integrator;
+        Self::kinematics(ws, h, af, g, b);
+        let tangent = !ws.key_valid;
+        self.residual(ws, act, extra, t_alpha, tangent, h);
+        report.residual_evaluations += 1;
+        report.tangent_updates += tangent as usize;
     }
 
     /// Rebuilds the iteration matrix at a stored key (the residual computed on the way is
@@ -592,6 +665,7 @@ impl Plant {
                 ws.jac.add(i, i, mc * self.mass[i]);
             }
             ws.key_valid = ws.jac.factor();
+            ws.factorised = true;
             ws.key_u.copy_from_slice(&ws.ua);
             ws.key_v.copy_from_slice(&ws.va);
             ws.key_act = *act;

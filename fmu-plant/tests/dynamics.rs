@@ -341,6 +341,25 @@ fn one_long_call_equals_many_short_calls() {
 }
 
 #[test]
+fn the_iteration_matrix_is_factorised_only_when_an_iteration_needs_it() {
+    // Unloaded and inactive, the column at rest stays there: the predictor is the solution, so
+    // the step factorises no matrix (the refresh a new step size asks for is deferred).
+    let plant = Plant::new(straight_column(100.0, 2)).unwrap();
+    let mut state = plant.initial_state();
+    let r = plant
+        .advance(&mut state, &PlantInputs::default(), 1e-3)
+        .unwrap();
+    assert_eq!((r.newton_iterations, r.tangent_updates), (0, 0), "{r:?}");
+    // An activation moves it: the deferred matrix is built before the first solve.
+    let inputs = PlantInputs {
+        activation: [0.05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        extra_load_n: [0.0; 5],
+    };
+    let r = plant.advance(&mut state, &inputs, 1e-3).unwrap();
+    assert!(r.newton_iterations > 0 && r.tangent_updates >= 1, "{r:?}");
+}
+
+#[test]
 fn nan_activation_is_rejected_and_the_state_is_unchanged() {
     let plant = Plant::new(PlantParams::case(1).unwrap()).unwrap();
     let mut state = plant.initial_state();
