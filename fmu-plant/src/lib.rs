@@ -15,6 +15,7 @@ pub mod dynamics;
 pub mod error;
 pub mod mesh;
 pub mod muscle;
+pub mod named;
 pub mod names;
 pub mod outputs;
 pub mod paper;

@@ -387,3 +387,63 @@ fn as_bending_stiffness_vanishes_the_inverse_approaches_the_follower_load_in_its
         );
     }
 }
+
+#[test]
+fn offset_targets_are_held_in_equilibrium_and_balance_their_free_bodies() {
+    // The paper's stated steady error, ±0.2 mm, in a pattern that bends the column both ways.
+    let offsets_mm = [0.2, -0.2, 0.1, -0.1, 0.2];
+    for case in [1, 3, 5] {
+        let plant = Plant::new(PlantParams::case(case).unwrap()).unwrap();
+        let nominal = statics::static_inverse(&plant).unwrap();
+        let reference: [f64; 5] = std::array::from_fn(|k| plant.reference_position_mm(k)[1]);
+        let at_reference = statics::static_inverse_holding(&plant, &reference).unwrap();
+        assert_eq!(
+            at_reference, nominal,
+            "case {case}: the reference targets are the default"
+        );
+        let targets: [f64; 5] = std::array::from_fn(|k| reference[k] + offsets_mm[k]);
+        let s = statics::static_inverse_holding(&plant, &targets)
+            .unwrap_or_else(|e| panic!("case {case}: {e}"));
+        let (r, _) = plant.static_residual_and_tangent(&s.displacement, &s.activation, s.time_s);
+        assert!(
+            max_abs(&r) <= RESIDUAL_LIMIT_N,
+            "case {case}: residual {:e} N",
+            max_abs(&r)
+        );
+        for (level, target) in targets.iter().enumerate() {
+            // x0 + u rounds at ~1e-15 of 10 mm.
+            assert!(
+                (s.outputs.nodes[level].z_mm - target).abs() < 1e-12,
+                "case {case} level {level}: z {} mm, target {target} mm",
+                s.outputs.nodes[level].z_mm,
+            );
+            let active = (0..2)
+                .filter(|side| s.activation[2 * level + side] > 0.0)
+                .count();
+            assert_eq!(active, 1, "case {case} level {level}: {:?}", s.activation);
+        }
+        // The free bodies balance as for the stress-free targets (bounds as there, for one
+        // element per segment); a wrong held displacement would leave them off by newtons.
+        let params = plant.params();
+        let nodes = deformed_vertebrae(&plant, &s);
+        let fb = free_body_segment_loads(params, &nodes, &s.muscle_force_n);
+        for (segment, body) in fb.iter().enumerate() {
+            let out = s.outputs.segments[segment];
+            let bound =
+                2f64.sqrt() * (segment + 1) as f64 * s.residual_n + 1e-13 * body.force_scale_n;
+            for (fb, rep) in body.load.iter().zip([out.compression_n, out.shear_n]) {
+                assert!(
+                    (fb - rep).abs() <= bound,
+                    "case {case} segment {segment}: {rep} vs {fb}"
+                );
+            }
+        }
+        let change =
+            (s.outputs.segments[4].compression_n - nominal.outputs.segments[4].compression_n).abs();
+        eprintln!("case {case}: L5-S1 compression moves {change:.2} N with the offsets");
+        assert!(
+            change > 0.0,
+            "case {case}: the offsets must change the loads"
+        );
+    }
+}

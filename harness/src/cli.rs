@@ -9,6 +9,7 @@ pub mod info;
 pub mod reproduce;
 pub mod run;
 pub mod statics;
+pub mod statics_overrides;
 
 use std::process::ExitCode;
 

@@ -140,3 +140,52 @@ fn help_is_available_everywhere() {
         assert!(text.contains(flag), "{flag} in {text}");
     }
 }
+
+#[test]
+fn set_and_target_offsets_change_the_plant_and_the_posture_held() {
+    let nominal: CaseSummary =
+        serde_json::from_slice(&spine_cosim(&["statics", "--case", "3", "--json"]).stdout).unwrap();
+    let out = spine_cosim(&[
+        "statics",
+        "--case",
+        "3",
+        "--json",
+        "--set",
+        "plant.beam.EI=2.2e6",
+        "--set",
+        "controller.target.L2.z=6.3",
+        "--target-offset",
+        "L2=0.05",
+        "--target-offset",
+        "L5=-0.2",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let s: CaseSummary = serde_json::from_slice(&out.stdout).unwrap();
+    // Held at the targets (Table 2 but L2 and L5); x0 + u rounds at 1e-15 of 10 mm.
+    for (node, z) in s.nodes.iter().zip([10.0, 6.35, 3.0, 1.7, 0.2]) {
+        assert!((node.z - z).abs() < 1e-9, "{node:?} should be at {z} mm");
+    }
+    assert!(s.residual.unwrap() <= 1e-8);
+    assert!((s.segments[4].compression - nominal.segments[4].compression).abs() > 1.0);
+}
+
+#[test]
+fn bad_overrides_are_one_readable_line_and_a_failure() {
+    for (args, mentions) in [
+        (&["--set", "plant.beam.EJ=1"][..], "beam.EJ"),
+        (&["--set", "plant.beam.EI=-1"][..], "ei_nmm2"),
+        (
+            &["--set", "controller.controller.eta=2"][..],
+            "targets only",
+        ),
+        (&["--target-offset", "L7=0.1"][..], "L7"),
+        (
+            &["--target-offset", "L1=0.1", "--method", "follower-load"][..],
+            "follower-load",
+        ),
+    ] {
+        let mut full = vec!["statics", "--case", "1"];
+        full.extend_from_slice(args);
+        assert_one_line_error(&spine_cosim(&full), mentions);
+    }
+}

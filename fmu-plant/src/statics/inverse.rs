@@ -1,8 +1,8 @@
 //! Static inverse: the active muscle forces (one side per level) that hold every vertebra node at
 //! its target Z, with X, rotations and all intermediate mesh nodes free.
 //!
-//! Unknowns: every free dof except the five vertebra u_z (held at 0: the target is the stress-free
-//! Table 2 shape), plus one signed active force A_k per level, acting along the chosen muscle of
+//! Unknowns: every free dof except the five vertebra u_z (held at the target Z minus the reference
+//! Z: 0 for the stress-free Table 2 shape), plus one signed active force A_k per level, acting along the chosen muscle of
 //! level k. Equations: the full static residual r = f_ext + f_muscle − f_int = 0 (loads at full
 //! value, muscle velocity 0, passive force in all ten muscles when `passive_force` is on). The
 //! square system is solved by Newton on the dense augmented Jacobian:
@@ -209,16 +209,21 @@ pub(crate) fn solve_forces(
 }
 
 /// Force stage with the side-choice loop: flip every level whose force is negative, repeat.
+/// `held_uz_mm` are the vertebrae's lateral displacements the solution keeps (mm, L1..L5).
 pub(crate) fn solve_with_side_choice(
     plant: &Plant,
     layout: &Layout,
     start_force: &[f64; 5],
     start_sides: &[usize; 5],
+    held_uz_mm: &[f64; 5],
     time_s: f64,
 ) -> Result<([usize; 5], ForceSolution, usize), StaticsError> {
     let mut sides = *start_sides;
     let mut force = start_force.map(f64::abs);
     let mut u = vec![0.0; layout.n_dofs];
+    for (k, dofs) in layout.vertebra.iter().enumerate() {
+        u[dofs[1]] = held_uz_mm[k];
+    }
     let mut seen: Vec<[usize; 5]> = Vec::new();
     let mut iterations = 0;
     for round in 0..MAX_SIDE_ROUNDS {

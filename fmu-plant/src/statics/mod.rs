@@ -177,13 +177,37 @@ fn activations_for(
     Ok(act)
 }
 
-/// The static inverse of the plant (see the module docs).
+/// The static inverse of the plant holding the stress-free shape (see the module docs): the
+/// vertebrae at their reference Z.
+pub fn static_inverse(plant: &Plant) -> Result<StaticSolution, StaticsError> {
+    let reference: [f64; 5] = std::array::from_fn(|k| plant.reference_position_mm(k)[1]);
+    static_inverse_holding(plant, &reference)
+}
+
+/// The static inverse of the plant holding vertebra L1..L5 at lateral positions `target_z_mm`
+/// (mm; X and rotations free), e.g. a controller's targets; at the reference Z it is
+/// [`static_inverse`].
 ///
 /// Starts from the follower-load sides and forces, solves the force stage with the side-choice
 /// loop, converts forces to activations (error if outside [0, 1]) and polishes the equilibrium on
 /// the plant's own residual. The residual reached is reported in [`StaticSolution::residual_n`];
 /// a solve that cannot reach [`ACCEPTED_RESIDUAL_N`] is an error.
-pub fn static_inverse(plant: &Plant) -> Result<StaticSolution, StaticsError> {
+pub fn static_inverse_holding(
+    plant: &Plant,
+    target_z_mm: &[f64; 5],
+) -> Result<StaticSolution, StaticsError> {
+    for (k, z) in target_z_mm.iter().enumerate() {
+        if !z.is_finite() {
+            return Err(PlantError::InvalidInput {
+                name: format!("target Z of {}", crate::names::NODE_NAMES[k]),
+                value: z.to_string(),
+                allowed: "a finite position (mm)".into(),
+            }
+            .into());
+        }
+    }
+    let held_uz_mm: [f64; 5] =
+        std::array::from_fn(|k| target_z_mm[k] - plant.reference_position_mm(k)[1]);
     let params = plant.params().clone();
     let time_s = params.ramp_time_s.max(0.0) + 1.0;
     let layout = Layout::new(plant);
@@ -200,8 +224,14 @@ pub fn static_inverse(plant: &Plant) -> Result<StaticSolution, StaticsError> {
         Err(_) => ([0; 5], [0.0; 5]),
     };
 
-    let (sides, forces, side_rounds) =
-        inverse::solve_with_side_choice(plant, &layout, &start_force, &start_sides, time_s)?;
+    let (sides, forces, side_rounds) = inverse::solve_with_side_choice(
+        plant,
+        &layout,
+        &start_force,
+        &start_sides,
+        &held_uz_mm,
+        time_s,
+    )?;
 
     let mut state = plant.initial_state();
     state.time_s = time_s;
@@ -339,9 +369,15 @@ mod tests {
             let p = plant(case);
             let reference = static_inverse(&p).unwrap();
             let layout = Layout::new(&p);
-            let (sides, sol, rounds) =
-                inverse::solve_with_side_choice(&p, &layout, &[0.0; 5], &[0; 5], reference.time_s)
-                    .unwrap();
+            let (sides, sol, rounds) = inverse::solve_with_side_choice(
+                &p,
+                &layout,
+                &[0.0; 5],
+                &[0; 5],
+                &[0.0; 5],
+                reference.time_s,
+            )
+            .unwrap();
             assert_eq!(sides, reference.active_side, "case {case}");
             assert!(rounds >= 1, "case {case}: some level needs the right side");
             for k in 0..5 {
@@ -359,9 +395,15 @@ mod tests {
         let p = plant(2);
         let s = static_inverse(&p).unwrap();
         let layout = Layout::new(&p);
-        let (_, forces, _) =
-            inverse::solve_with_side_choice(&p, &layout, &[0.0; 5], &s.active_side, s.time_s)
-                .unwrap();
+        let (_, forces, _) = inverse::solve_with_side_choice(
+            &p,
+            &layout,
+            &[0.0; 5],
+            &s.active_side,
+            &[0.0; 5],
+            s.time_s,
+        )
+        .unwrap();
         let mut state = p.initial_state();
         state.displacement = forces.displacement.clone();
         let (passive, per_activation) = muscle_force_law(&p, &state);

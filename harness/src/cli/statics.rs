@@ -2,12 +2,13 @@
 
 use std::io::Write;
 
-use anyhow::Context;
+use anyhow::{Context, bail};
 use clap::{Args, ValueEnum};
 use fmu_plant::names::{MUSCLE_NAMES, NODE_NAMES, SEGMENT_NAMES};
 use fmu_plant::statics::{self, FollowerLoadSolution, StabilityReport, StaticSolution};
 use fmu_plant::{Plant, PlantParams};
 
+use super::statics_overrides::{self, Overrides};
 use crate::summary::{
     CaseSummary, MuscleSummary, NodeSummary, SegmentSummary, Source, StabilitySummary,
 };
@@ -44,6 +45,15 @@ pub struct StaticsArgs {
     /// Which analysis.
     #[arg(long, value_enum, default_value_t = Method::StaticInverse)]
     pub method: Method,
+    /// Set a variable as `spine-cosim run --set` does, after --case and the options above:
+    /// `plant.<variable>=VALUE` (any SpinePlant parameter, e.g. `plant.beam.EI=2.1e6`) or
+    /// `controller.target.Lk.z=MM` (the Z the static inverse holds Lk at; default the
+    /// controller's, Table 2). Repeatable.
+    #[arg(long = "set", value_name = "INSTANCE.VARIABLE=VALUE")]
+    pub set: Vec<String>,
+    /// Add MM to the target Z of level Lk (after every --set), e.g. `L1=-0.2`. Repeatable.
+    #[arg(long = "target-offset", value_name = "Lk=MM")]
+    pub target_offset: Vec<String>,
 }
 
 /// Runs the subcommand, writing JSON or tables to `out`.
@@ -58,24 +68,26 @@ pub fn run(args: &StaticsArgs, out: &mut dyn Write) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Builds the plant parameters of the command line: the case, then the options, validated.
-pub fn params_of(args: &StaticsArgs) -> anyhow::Result<PlantParams> {
+/// Builds the plant parameters of the command line (the case, then the options, then every
+/// `--set` of a plant variable), validated, and the targets held.
+pub fn params_of(args: &StaticsArgs) -> anyhow::Result<(PlantParams, Overrides)> {
     let mut params = PlantParams::case(args.case)?;
     params.passive_force = args.passive;
     if let Some(k) = args.elements_per_segment {
         params.elements_per_segment = k;
     }
+    let overrides = statics_overrides::apply(&mut params, &args.set, &args.target_offset)?;
     params.validate()?;
-    Ok(params)
+    Ok((params, overrides))
 }
 
 /// Runs the chosen analysis and returns its summary.
 pub fn summarize(args: &StaticsArgs) -> anyhow::Result<CaseSummary> {
-    let params = params_of(args)?;
+    let (params, overrides) = params_of(args)?;
     match args.method {
         Method::StaticInverse => {
             let plant = Plant::new(params)?;
-            let solution = statics::static_inverse(&plant)?;
+            let solution = statics::static_inverse_holding(&plant, &overrides.target_z_mm)?;
             let stability = statics::stability(
                 &plant,
                 &solution.displacement,
@@ -85,6 +97,11 @@ pub fn summarize(args: &StaticsArgs) -> anyhow::Result<CaseSummary> {
             Ok(static_inverse_summary(args.case, &solution, &stability))
         }
         Method::FollowerLoad => {
+            if overrides.targets_given {
+                bail!(
+                    "--method follower-load holds the stress-free shape; targets and target offsets apply to --method static-inverse"
+                );
+            }
             let solution = statics::follower_load(&params)?;
             Ok(follower_load_summary(args.case, &solution))
         }
