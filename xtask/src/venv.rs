@@ -8,10 +8,15 @@ use anyhow::{Context, Result, bail};
 
 use crate::{process, workspace};
 
-/// The modules every test and the reproduction script import; checked after installing.
+/// The modules every test, the reproduction script and the parameter studies import (Dask
+/// distributed with its LocalCluster, SALib's Sobol' sampler and analyser, scipy for the band's
+/// fit); checked after installing and before reusing a venv.
 const IMPORT_CHECK: &str = "import fmpy, libcosimpy, pythonfmu, numpy, pytest, matplotlib; \
     from libcosimpy.CosimExecution import CosimExecution; \
-    from fmpy.validation import validate_fmu";
+    from fmpy.validation import validate_fmu; \
+    import dask, distributed; from distributed import Client, LocalCluster; \
+    from SALib.sample import sobol as _s; from SALib.analyze import sobol as _a; \
+    from scipy.optimize import least_squares";
 
 /// File inside the venv holding the fingerprint of what it was built from.
 const STAMP: &str = "spine-requirements.stamp";
