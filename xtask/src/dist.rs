@@ -165,7 +165,10 @@ pub fn package(fmu: &FmuSpec, lib: &Path, archive: &Path) -> Result<()> {
         .with_context(|| format!("renaming {} to {}", temporary.display(), archive.display()))
 }
 
-/// Writes `entries` as a deflated zip archive with fixed timestamps (reproducible bytes).
+/// Writes `entries` as a zip archive with fixed timestamps (reproducible bytes): the shared
+/// library stored as it is, everything else deflated. An importer then copies the library out
+/// instead of inflating it (the larger part of loading an FMU: 1 MB of code against 50 kB of
+/// XML), at about 0.6 MB more archive per FMU.
 pub fn write_archive(path: &Path, entries: &[Entry]) -> Result<()> {
     let file = File::create(path).with_context(|| format!("creating {}", path.display()))?;
     let mut zip = ZipWriter::new(BufWriter::new(file));
@@ -176,7 +179,11 @@ pub fn write_archive(path: &Path, entries: &[Entry]) -> Result<()> {
             entry.name
         );
         let options = SimpleFileOptions::default()
-            .compression_method(CompressionMethod::Deflated)
+            .compression_method(if entry.executable {
+                CompressionMethod::Stored
+            } else {
+                CompressionMethod::Deflated
+            })
             .last_modified_time(DateTime::default())
             .unix_permissions(if entry.executable { 0o755 } else { 0o644 });
         zip.start_file(entry.name.as_str(), options)?;
