@@ -107,6 +107,12 @@ fn check_table<M>(info: &ModelInfo, variables: &[Variable<M>]) -> Result<(), Str
             info.model_identifier
         ));
     }
+    let h_max = info.max_communication_step_size_s;
+    if !(h_max.is_finite() && h_max > 0.0) {
+        return Err(format!(
+            "max_communication_step_size_s = {h_max} must be finite and > 0 s"
+        ));
+    }
     let mut names = std::collections::HashSet::new();
     for v in variables {
         v.check_rules()?;
@@ -182,6 +188,7 @@ fn write_xml<M>(
     write_unit_definitions(&mut w, &units_used(variables))?;
     write_log_categories(&mut w)?;
     w.write_event(Event::Empty(default_experiment_element(info)?))?;
+    write_vendor_annotations(&mut w, info)?;
     write_model_variables(&mut w, variables, defaults)?;
     write_model_structure(&mut w, variables)?;
     w.write_event(Event::End(BytesEnd::new("fmiModelDescription")))?;
@@ -308,6 +315,24 @@ fn default_experiment_element(info: &ModelInfo) -> io::Result<BytesStart<'static
         exp.push_attribute(("stepSize", real(h)?.as_str()));
     }
     Ok(exp)
+}
+
+/// `<VendorAnnotations>` with the limits FMI 2.0 has no attribute for: the largest communication
+/// step (s) `fmi2DoStep` accepts.
+fn write_vendor_annotations(w: &mut XmlWriter, info: &ModelInfo) -> io::Result<()> {
+    w.write_event(Event::Start(BytesStart::new("VendorAnnotations")))?;
+    let mut tool = BytesStart::new("Tool");
+    tool.push_attribute(("name", "fmi-export"));
+    w.write_event(Event::Start(tool))?;
+    let mut limits = BytesStart::new("StepSizeLimits");
+    limits.push_attribute((
+        "maxCommunicationStepSize",
+        real(info.max_communication_step_size_s)?.as_str(),
+    ));
+    w.write_event(Event::Empty(limits))?;
+    w.write_event(Event::End(BytesEnd::new("Tool")))?;
+    w.write_event(Event::End(BytesEnd::new("VendorAnnotations")))?;
+    Ok(())
 }
 
 fn write_model_variables<M>(

@@ -150,6 +150,12 @@ pub fn decode<'a>(guid: &str, bytes: &'a [u8]) -> Result<(AdapterState, &'a [u8]
         .ok_or_else(|| format!("serialized FMU state has an invalid lifecycle code {code}"))?;
     let time = r.f64("time")?;
     let last_successful_time = r.f64("last successful time")?;
+    if !(time.is_finite() && last_successful_time.is_finite() && last_successful_time <= time) {
+        return Err(format!(
+            "serialized FMU state has time {time} s and last successful time \
+             {last_successful_time} s; both must be finite, the second not after the first"
+        ));
+    }
     let terminated = match r.u8("terminated flag")? {
         0 => false,
         1 => true,
@@ -219,5 +225,25 @@ mod tests {
         assert!(decode("{other}", &bytes).unwrap_err().contains("GUID"));
         assert!(decode("{g}", &[0u8; 64]).is_err());
         assert!(decode("{g}", &[]).is_err());
+    }
+
+    #[test]
+    fn a_well_checksummed_state_with_a_non_finite_or_inverted_time_is_rejected() {
+        let (a, p) = sample();
+        for (time, last) in [
+            (f64::NAN, 0.3),
+            (f64::INFINITY, 0.3),
+            (0.3, f64::NAN),
+            (0.3, f64::NEG_INFINITY),
+            (0.3, 0.4),
+        ] {
+            let bad = AdapterState {
+                time,
+                last_successful_time: last,
+                ..a
+            };
+            let e = decode("{g}", &encode("{g}", &bad, &p)).unwrap_err();
+            assert!(e.contains("time"), "{time}, {last}: {e}");
+        }
     }
 }

@@ -8,7 +8,7 @@ use crate::lifecycle::{Call, Lifecycle};
 use crate::logging::Logger;
 use crate::model::{Context, Experiment, Model, ModelError};
 use crate::status::Status;
-use crate::variables::{Kind, ScalarType, Variable};
+use crate::variables::{Causality, Kind, ScalarType, Variable};
 use std::collections::HashSet;
 use std::ffi::CString;
 use std::path::PathBuf;
@@ -152,6 +152,7 @@ impl<M: Model> Instance<M> {
     pub(crate) fn exit_initialization(&mut self) -> CallResult {
         let mut ctx = Context::new(&self.logger);
         self.model.exit_initialization(&mut ctx)?;
+        self.check_outputs_finite(|| "at the end of initialisation".to_string())?;
         self.adapter.lifecycle = Lifecycle::StepComplete;
         ctx.event(&format!("initialised at t = {} s", self.adapter.time));
         Ok(ctx.status())
@@ -159,11 +160,7 @@ impl<M: Model> Instance<M> {
 
     /// `fmi2DoStep`.
     pub(crate) fn do_step(&mut self, current: f64, step: f64) -> CallResult {
-        if !step.is_finite() || step <= 0.0 {
-            return Err(ModelError::error(format!(
-                "communicationStepSize must be finite and > 0 s, got {step}"
-            )));
-        }
+        self.check_step_size(step)?;
         let time = self.adapter.time;
         let tolerance = TIME_RELATIVE_TOLERANCE * time.abs().max(step);
         if !current.is_finite() || (current - time).abs() > tolerance {
@@ -176,6 +173,9 @@ impl<M: Model> Instance<M> {
         let mut ctx = Context::new(&self.logger);
         match self.model.do_step(current, step, &mut ctx) {
             Ok(()) => {
+                self.check_outputs_finite(|| {
+                    format!("after the step from t = {current} s by {step} s")
+                })?;
                 self.adapter.time = current + step;
                 self.adapter.last_successful_time = self.adapter.time;
                 Ok(ctx.status())
@@ -187,6 +187,52 @@ impl<M: Model> Instance<M> {
             }
             Err(e) => Err(e),
         }
+    }
+
+    /// The step size checks of `fmi2DoStep`, before the time check: finite, > 0, within the declared
+    /// maximum, and long enough to change the time it is added to.
+    fn check_step_size(&self, step: f64) -> Result<(), ModelError> {
+        if !step.is_finite() || step <= 0.0 {
+            return Err(ModelError::error(format!(
+                "communicationStepSize must be finite and > 0 s, got {step:e}"
+            )));
+        }
+        let h_max = self.description.info.max_communication_step_size_s;
+        if step > h_max {
+            return Err(ModelError::error(format!(
+                "communicationStepSize {step:e} s exceeds the largest communication step this FMU \
+                 supports, {h_max:e} s (modelDescription: VendorAnnotations, fmi-export, \
+                 maxCommunicationStepSize); split it into shorter steps"
+            )));
+        }
+        let time = self.adapter.time;
+        let end = time + step;
+        if !end.is_finite() || end <= time {
+            return Err(ModelError::error(format!(
+                "time {time:e} s + communicationStepSize {step:e} s is not representable as a time \
+                 after {time:e} s (the step is below the resolution of f64 there, or the sum \
+                 overflows); take a longer step or start the experiment nearer 0 s"
+            )));
+        }
+        Ok(())
+    }
+
+    /// An output that is not a finite number is an error, never a value: the first such Real output
+    /// of the model as it is now, named, with `when` saying at which point it was found (built only
+    /// then: the check runs after every step, which allocates nothing).
+    fn check_outputs_finite(&self, when: impl FnOnce() -> String) -> Result<(), ModelError> {
+        for v in &self.description.variables {
+            if v.causality != Causality::Output {
+                continue;
+            }
+            if let Kind::Real { get, .. } = &v.kind {
+                let x = get(&self.model);
+                if !x.is_finite() {
+                    return Err(non_finite(&v.name, x, &when()));
+                }
+            }
+        }
+        Ok(())
     }
 
     /// `fmi2Terminate`.
@@ -231,12 +277,18 @@ impl<M: Model> Instance<M> {
         Ok(ctx.status())
     }
 
-    /// `fmi2GetReal`.
+    /// `fmi2GetReal`: a value that is NaN, or an output that is not finite, is an error naming the
+    /// variable, never a value.
     pub(crate) fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> CallResult {
         let status = self.prepare_get()?;
         for (r, o) in vr.iter().zip(out.iter_mut()) {
-            if let Kind::Real { get, .. } = &self.variable(*r, ScalarType::Real)?.kind {
-                *o = get(&self.model);
+            let v = self.variable(*r, ScalarType::Real)?;
+            if let Kind::Real { get, .. } = &v.kind {
+                let x = get(&self.model);
+                if x.is_nan() || (v.causality == Causality::Output && !x.is_finite()) {
+                    return Err(non_finite(&v.name, x, "when read"));
+                }
+                *o = x;
             }
         }
         Ok(status)
@@ -307,7 +359,7 @@ impl<M: Model> Instance<M> {
                         v.name
                     )));
                 }
-                if v.causality == crate::variables::Causality::Parameter
+                if v.causality == Causality::Parameter
                     && (min.is_some_and(|lo| *x < lo) || max.is_some_and(|hi| *x > hi))
                 {
                     return Err(ModelError::error(format!(
@@ -463,6 +515,14 @@ fn fresh_adapter_state(start_time: f64) -> AdapterState {
         last_successful_time: start_time,
         terminated: false,
     }
+}
+
+fn non_finite(name: &str, value: f64, when: &str) -> ModelError {
+    ModelError::error(format!(
+        "\"{name}\" would be {value} {when}: a value that is not a finite number is an \
+         error, never a value (the instance is in the error state; restore a saved FMU state or \
+         reset it)"
+    ))
 }
 
 fn wrong_kind(function: &str, kind: fmi2StatusKind, allowed: &str) -> ModelError {

@@ -43,6 +43,7 @@
 //!             license: "MIT",
 //!             default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 20.0, tolerance: None, step_size: Some(0.01) },
 //!             can_handle_variable_communication_step_size: true,
+//!             max_communication_step_size_s: 1e3,
 //!         }
 //!     }
 //!     fn variables() -> Vec<Variable<Self>> {

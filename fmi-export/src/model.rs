@@ -24,6 +24,10 @@ pub struct ModelInfo {
     pub default_experiment: DefaultExperiment,
     /// `canHandleVariableCommunicationStepSize`: true when `do_step` accepts any positive step.
     pub can_handle_variable_communication_step_size: bool,
+    /// The largest communication step (s) the model supports: `fmi2DoStep` refuses a longer one with
+    /// fmi2Error before the model sees it. FMI 2.0 has no attribute for it, so the modelDescription
+    /// states it in its `VendorAnnotations` (tool `fmi-export`, `maxCommunicationStepSize`).
+    pub max_communication_step_size_s: f64,
 }
 
 /// `<DefaultExperiment>` (times in s).

@@ -40,6 +40,7 @@ impl<const V: u8> Model for Probe<V> {
                 step_size: Some(0.5),
             },
             can_handle_variable_communication_step_size: true,
+            max_communication_step_size_s: 1e3,
         }
     }
     fn variables() -> Vec<Variable<Self>> {

@@ -209,6 +209,12 @@ pub fn controller_variables<C: FmiController>() -> Vec<Variable<ControllerFmu<C>
 /// Version of the serialised model payload.
 const PAYLOAD_VERSION: u32 = 1;
 
+/// The largest communication step (s) both controllers declare. Their steps are exact for any step
+/// (zero-order hold), but the exact weight step has a term in h² and the error integral grows by e h:
+/// at 1e6 s and the parameter tables' bounds (η ≤ 1e6 /s, k_e ≤ 1e4 /mm², h1, h3 ≤ 1e3, e_c ≤ 1e3 mm)
+/// the h² term stays below 1e31, far from overflow, where 1e308 s made it infinite.
+pub const MAX_COMMUNICATION_STEP_S: f64 = 1e6;
+
 #[derive(Serialize, Deserialize)]
 #[serde(bound = "P: Serialize + DeserializeOwned, S: Serialize + DeserializeOwned")]
 struct Saved<P, S> {
@@ -240,6 +246,7 @@ impl<C: FmiController> Model for ControllerFmu<C> {
                 step_size: Some(1e-3),
             },
             can_handle_variable_communication_step_size: true,
+            max_communication_step_size_s: MAX_COMMUNICATION_STEP_S,
         }
     }
 
@@ -282,6 +289,7 @@ impl<C: FmiController> Model for ControllerFmu<C> {
         _ctx: &mut Context,
     ) -> Result<(), ModelError> {
         // The core validates everything before it changes anything, so on error the state is unchanged.
+        // An output that the step makes non-finite is refused by the export layer after the step.
         self.controller
             .step(&self.measurement, step)
             .map_err(model_error)?;

@@ -5,6 +5,75 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::PlantError;
 use crate::paper;
+use limits::*;
+
+/// The allowed range of every parameter (inclusive), the one source of what
+/// [`PlantParams::validate`] enforces and of the `min`/`max` the FMU declares.
+///
+/// The bounds are physical where physics gives one and generous around the paper's values; each keeps
+/// every derived quantity finite (E = EI / I, G, κGA, Φ = 12 EI / (κ G A L²), EA / L, 12 EI / L³, the
+/// masses, squared coordinates and muscle lengths) at every combination within the ranges, and the
+/// mesh small enough for a step to stay affordable. Where a parameter must be > 0, the lower bound is
+/// a positive value, as FMI 2.0's `min` is inclusive.
+pub mod limits {
+    /// Largest |P| of a gravitational load (N): ten times the few kN of the largest compression
+    /// estimated for the lumbar spine, ten times f_max's [`MAX_F_MAX_N`] scale at most.
+    pub const MAX_LOAD_N: f64 = 1e5;
+    /// Longest load ramp (s): any finite ramp is finite arithmetic (t / T clamped to [0, 1]); 1e6 s
+    /// is longer than any experiment.
+    pub const MAX_RAMP_TIME_S: f64 = 1e6;
+    /// Largest |X|, |Z| of a reference node, |D| of a muscle origin, a radius of gyration or a
+    /// deflection bound (mm): 10 m, fifty times a lumbar spine's 200 mm; squares of coordinates and
+    /// muscle lengths stay far from overflow (the issue's findings started at 1e200 mm).
+    pub const MAX_LENGTH_MM: f64 = 1e4;
+    /// Smallest origin distance D (mm): 1 µm; D must be > 0 so that the left and right origins differ.
+    pub const MIN_ORIGIN_DISTANCE_MM: f64 = 1e-3;
+    /// Shortest segment chord (mm) between a vertebra node and the node below it.
+    pub const MIN_SEGMENT_LENGTH_MM: f64 = 1e-6;
+    /// Young's modulus E = EI / I (N/mm²) allowed at initialisation: 1 kPa (softer than any
+    /// tissue) to 10 TPa (above diamond's 1.2 TPa).
+    pub const E_RANGE_N_PER_MM2: (f64, f64) = (1e-3, 1e7);
+    /// Cross-sectional area A (mm²): a square of side 1 µm to one of 10 m.
+    pub const AREA_RANGE_MM2: (f64, f64) = (1e-6, 1e8);
+    /// Second moment of area I (mm⁴): from a 1 µm square's 1e-13 mm⁴ (rounded down) to a 10 m
+    /// square's 8e14 mm⁴ (rounded up).
+    pub const SECOND_MOMENT_RANGE_MM4: (f64, f64) = (1e-13, 1e15);
+    /// Flexural rigidity EI (N·mm²): the extremes of E times those of I (1e-3 × 1e-13 and
+    /// 1e7 × 1e15); the combination is checked through E.
+    pub const EI_RANGE_NMM2: (f64, f64) = (1e-16, 1e22);
+    /// Poisson ratio ν: thermodynamics requires -1 < ν ≤ 0.5; the lower bound is the f64 next above -1
+    /// (1 + ν = 1.1e-16, so G = E / (2 (1 + ν)) stays finite).
+    pub const POISSON_RATIO_RANGE: (f64, f64) = (-1.0 + f64::EPSILON / 2.0, 0.5);
+    /// Timoshenko shear coefficient κ: the shear area κA is a positive part of A (κ ≤ 1); 0.01 is
+    /// far below the 0.3-0.9 of real sections, and keeps Φ finite.
+    pub const SHEAR_COEFFICIENT_RANGE: (f64, f64) = (1e-2, 1.0);
+    /// Most elements per segment: 64 (960 dofs), the largest mesh of the plant's benchmark; the
+    /// measured cost per sub-step grows with the dofs (110-290 ns per dof and sub-step), and 4096
+    /// (61 440 dofs) made one step take longer than 10 s.
+    pub const MAX_ELEMENTS_PER_SEGMENT: usize = 64;
+    /// Largest f_max (N).
+    pub const MAX_F_MAX_N: f64 = 1e4;
+    /// Largest beam density (t/mm³): 100 g/cm³, four times osmium's 22.6 g/cm³.
+    pub const MAX_DENSITY_T_PER_MM3: f64 = 1e-7;
+    /// Largest vertebra mass (t): 1 t = 1000 kg, fifteen times the upper body the loads stand for.
+    pub const MAX_VERTEBRA_MASS_T: f64 = 1.0;
+    /// Largest mass-proportional damping α (1/s).
+    pub const MAX_RAYLEIGH_ALPHA_PER_S: f64 = 1e6;
+    /// Largest stiffness-proportional damping β (s).
+    pub const MAX_RAYLEIGH_BETA_S: f64 = 1e3;
+    /// Range of the largest internal sub-step (s).
+    pub const MAX_SUBSTEP_RANGE_S: (f64, f64) = (1e-9, 1.0);
+    /// Range of the smallest sub-step of the halving (s): at most 40 halvings from 1 s to 1e-12 s.
+    pub const MIN_SUBSTEP_RANGE_S: (f64, f64) = (1e-12, 1.0);
+    /// Range of the Newton residual tolerance (N): 1e-12 N is at round-off of kN loads.
+    pub const NEWTON_TOLERANCE_RANGE_N: (f64, f64) = (1e-12, 1e3);
+    /// Range of the Newton increment tolerance (mm).
+    pub const NEWTON_INCREMENT_TOLERANCE_RANGE_MM: (f64, f64) = (1e-15, 1.0);
+    /// Newton iterations per sub-step.
+    pub const NEWTON_ITERATIONS_RANGE: (usize, usize) = (1, 1000);
+    /// Range of the instability bound on |Z - Z_ref| (mm).
+    pub const LATERAL_DEFLECTION_BOUND_RANGE_MM: (f64, f64) = (1e-6, MAX_LENGTH_MM);
+}
 
 /// Local law of the beam element.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -143,27 +212,51 @@ impl Default for PlantParams {
     }
 }
 
-fn finite(name: &str, v: f64) -> Result<(), PlantError> {
-    if v.is_finite() {
-        Ok(())
+/// `v` as text: plain where that is short, in exponent form otherwise.
+fn show(v: f64) -> String {
+    if v == 0.0 || (1e-4..1e6).contains(&v.abs()) || !v.is_finite() {
+        v.to_string()
     } else {
-        Err(PlantError::invalid_parameter(name, v, "a finite number"))
+        format!("{v:e}")
     }
 }
 
-fn positive(name: &str, v: f64) -> Result<(), PlantError> {
-    if v.is_finite() && v > 0.0 {
+/// `v` in `[lo, hi]` (which also excludes NaN).
+fn within(name: &str, v: f64, (lo, hi): (f64, f64)) -> Result<(), PlantError> {
+    if (lo..=hi).contains(&v) {
         Ok(())
     } else {
-        Err(PlantError::invalid_parameter(name, v, "finite and > 0"))
+        Err(PlantError::invalid_parameter(
+            name,
+            show(v),
+            &format!("in [{}, {}]", show(lo), show(hi)),
+        ))
     }
 }
 
-fn non_negative(name: &str, v: f64) -> Result<(), PlantError> {
-    if v.is_finite() && v >= 0.0 {
+fn within_count(name: &str, v: usize, (lo, hi): (usize, usize)) -> Result<(), PlantError> {
+    if (lo..=hi).contains(&v) {
         Ok(())
     } else {
-        Err(PlantError::invalid_parameter(name, v, "finite and >= 0"))
+        Err(PlantError::invalid_parameter(
+            name,
+            v,
+            &format!("an integer in {lo}..={hi}"),
+        ))
+    }
+}
+
+/// A derived quantity that must be finite (and > 0 where `positive`), named with how it is formed.
+fn derived(name: &str, v: f64, positive: bool) -> Result<(), PlantError> {
+    if v.is_finite() && (!positive || v > 0.0) {
+        Ok(())
+    } else {
+        let allowed = if positive {
+            "finite and > 0 (a combination of parameters within their ranges that overflows)"
+        } else {
+            "finite (a combination of parameters within their ranges that overflows)"
+        };
+        Err(PlantError::invalid_parameter(name, show(v), allowed))
     }
 }
 
@@ -181,39 +274,105 @@ impl PlantParams {
         })
     }
 
-    /// Checks every field; the error names the first bad field and its allowed range.
+    /// Checks every field against [`limits`], then the derived quantities the beam, the mesh and the
+    /// masses are built from; the error names the first bad field and its allowed range.
     pub fn validate(&self) -> Result<(), PlantError> {
         for (i, &p) in self.loads_n.iter().enumerate() {
-            finite(&format!("loads_n[{i}]"), p)?;
+            within(&format!("loads_n[{i}]"), p, (-MAX_LOAD_N, MAX_LOAD_N))?;
         }
-        non_negative("ramp_time_s", self.ramp_time_s)?;
-        positive("origin_distance_mm", self.origin_distance_mm)?;
-        positive("ei_nmm2", self.ei_nmm2)?;
-        positive("area_mm2", self.area_mm2)?;
-        positive("second_moment_mm4", self.second_moment_mm4)?;
-        if !(self.poisson_ratio.is_finite()
-            && self.poisson_ratio > -1.0
-            && self.poisson_ratio <= 0.5)
-        {
-            return Err(PlantError::invalid_parameter(
-                "poisson_ratio",
-                self.poisson_ratio,
-                "finite, > -1 and <= 0.5",
-            ));
-        }
-        positive("shear_coefficient", self.shear_coefficient)?;
-        if !(1..=4096).contains(&self.elements_per_segment) {
-            return Err(PlantError::invalid_parameter(
-                "elements_per_segment",
-                self.elements_per_segment,
-                "an integer in 1..=4096",
-            ));
-        }
+        within("ramp_time_s", self.ramp_time_s, (0.0, MAX_RAMP_TIME_S))?;
+        within(
+            "origin_distance_mm",
+            self.origin_distance_mm,
+            (MIN_ORIGIN_DISTANCE_MM, MAX_LENGTH_MM),
+        )?;
+        within("ei_nmm2", self.ei_nmm2, EI_RANGE_NMM2)?;
+        within("area_mm2", self.area_mm2, AREA_RANGE_MM2)?;
+        within(
+            "second_moment_mm4",
+            self.second_moment_mm4,
+            SECOND_MOMENT_RANGE_MM4,
+        )?;
+        within("poisson_ratio", self.poisson_ratio, POISSON_RATIO_RANGE)?;
+        within(
+            "shear_coefficient",
+            self.shear_coefficient,
+            SHEAR_COEFFICIENT_RANGE,
+        )?;
+        within_count(
+            "elements_per_segment",
+            self.elements_per_segment,
+            (1, MAX_ELEMENTS_PER_SEGMENT),
+        )?;
         for i in 0..5 {
-            finite(&format!("node_x_mm[{i}]"), self.node_x_mm[i])?;
-            finite(&format!("node_z_mm[{i}]"), self.node_z_mm[i])?;
+            let span = (-MAX_LENGTH_MM, MAX_LENGTH_MM);
+            within(&format!("node_x_mm[{i}]"), self.node_x_mm[i], span)?;
+            within(&format!("node_z_mm[{i}]"), self.node_z_mm[i], span)?;
         }
-        // Segment chords must have a length: lower end of segment s is level s+1 or S1 (0, 0).
+        let shortest = self.shortest_segment_mm()?;
+        within("f_max_n", self.f_max_n, (0.0, MAX_F_MAX_N))?;
+        within(
+            "density_t_per_mm3",
+            self.density_t_per_mm3,
+            (0.0, MAX_DENSITY_T_PER_MM3),
+        )?;
+        within(
+            "vertebra_mass_t",
+            self.vertebra_mass_t,
+            (0.0, MAX_VERTEBRA_MASS_T),
+        )?;
+        within(
+            "vertebra_radius_of_gyration_mm",
+            self.vertebra_radius_of_gyration_mm,
+            (0.0, MAX_LENGTH_MM),
+        )?;
+        within(
+            "rayleigh_alpha_per_s",
+            self.rayleigh_alpha_per_s,
+            (0.0, MAX_RAYLEIGH_ALPHA_PER_S),
+        )?;
+        within(
+            "rayleigh_beta_s",
+            self.rayleigh_beta_s,
+            (0.0, MAX_RAYLEIGH_BETA_S),
+        )?;
+        within("rho_infinity", self.rho_infinity, (0.0, 1.0))?;
+        within("max_substep_s", self.max_substep_s, MAX_SUBSTEP_RANGE_S)?;
+        within("min_substep_s", self.min_substep_s, MIN_SUBSTEP_RANGE_S)?;
+        if self.min_substep_s > self.max_substep_s {
+            return Err(PlantError::invalid_parameter(
+                "min_substep_s",
+                show(self.min_substep_s),
+                &format!("<= max_substep_s = {}", show(self.max_substep_s)),
+            ));
+        }
+        within(
+            "newton_tolerance_n",
+            self.newton_tolerance_n,
+            NEWTON_TOLERANCE_RANGE_N,
+        )?;
+        within(
+            "newton_increment_tolerance_mm",
+            self.newton_increment_tolerance_mm,
+            NEWTON_INCREMENT_TOLERANCE_RANGE_MM,
+        )?;
+        within_count(
+            "max_newton_iterations",
+            self.max_newton_iterations,
+            NEWTON_ITERATIONS_RANGE,
+        )?;
+        within(
+            "lateral_deflection_bound_mm",
+            self.lateral_deflection_bound_mm,
+            LATERAL_DEFLECTION_BOUND_RANGE_MM,
+        )?;
+        self.check_derived(shortest / self.elements_per_segment as f64)
+    }
+
+    /// The shortest segment chord (mm); each must be at least [`MIN_SEGMENT_LENGTH_MM`]. The lower
+    /// end of segment s is level s+1, or S1 at (0, 0).
+    fn shortest_segment_mm(&self) -> Result<f64, PlantError> {
+        let mut shortest = f64::INFINITY;
         for s in 0..5 {
             let (xl, zl) = if s == 4 {
                 (0.0, 0.0)
@@ -221,56 +380,62 @@ impl PlantParams {
                 (self.node_x_mm[s + 1], self.node_z_mm[s + 1])
             };
             let len = (self.node_x_mm[s] - xl).hypot(self.node_z_mm[s] - zl);
-            if len < 1e-6 {
+            if len.is_nan() || len < MIN_SEGMENT_LENGTH_MM {
                 return Err(PlantError::invalid_parameter(
                     &format!("node_x_mm[{s}]/node_z_mm[{s}]"),
                     format!("({}, {})", self.node_x_mm[s], self.node_z_mm[s]),
-                    "a node distinct from the node below it (segment length > 1e-6 mm)",
+                    &format!(
+                        "a node distinct from the node below it (segment length >= \
+                         {MIN_SEGMENT_LENGTH_MM:e} mm)"
+                    ),
                 ));
             }
+            shortest = shortest.min(len);
         }
-        non_negative("f_max_n", self.f_max_n)?;
-        non_negative("density_t_per_mm3", self.density_t_per_mm3)?;
-        non_negative("vertebra_mass_t", self.vertebra_mass_t)?;
-        non_negative(
-            "vertebra_radius_of_gyration_mm",
-            self.vertebra_radius_of_gyration_mm,
-        )?;
-        non_negative("rayleigh_alpha_per_s", self.rayleigh_alpha_per_s)?;
-        non_negative("rayleigh_beta_s", self.rayleigh_beta_s)?;
-        if !(self.rho_infinity.is_finite() && (0.0..=1.0).contains(&self.rho_infinity)) {
+        Ok(shortest)
+    }
+
+    /// The quantities built from several parameters, at the shortest element `l_mm` (mm): E within
+    /// [`E_RANGE_N_PER_MM2`], and G, κGA, Φ, EA / L, 12 EI / L³ and the masses finite.
+    fn check_derived(&self, l_mm: f64) -> Result<(), PlantError> {
+        let e = self.youngs_modulus_n_per_mm2();
+        if !(E_RANGE_N_PER_MM2.0..=E_RANGE_N_PER_MM2.1).contains(&e) {
             return Err(PlantError::invalid_parameter(
-                "rho_infinity",
-                self.rho_infinity,
-                "finite, in [0, 1]",
+                "ei_nmm2 / second_moment_mm4",
+                show(e),
+                &format!(
+                    "a Young's modulus E = EI / I in [{:e}, {:e}] N/mm2 (EI = {:e} N.mm2, I = {:e} mm4)",
+                    E_RANGE_N_PER_MM2.0, E_RANGE_N_PER_MM2.1, self.ei_nmm2, self.second_moment_mm4
+                ),
             ));
         }
-        positive("max_substep_s", self.max_substep_s)?;
-        positive("min_substep_s", self.min_substep_s)?;
-        if self.min_substep_s > self.max_substep_s {
-            return Err(PlantError::invalid_parameter(
-                "min_substep_s",
-                self.min_substep_s,
-                &format!("<= max_substep_s = {}", self.max_substep_s),
-            ));
-        }
-        positive("newton_tolerance_n", self.newton_tolerance_n)?;
-        positive(
-            "newton_increment_tolerance_mm",
-            self.newton_increment_tolerance_mm,
+        let g = self.shear_modulus_n_per_mm2();
+        derived("shear modulus G = E / (2 (1 + poisson_ratio))", g, true)?;
+        let kappa_ga = self.shear_coefficient * g * self.area_mm2;
+        derived("shear rigidity kappa G A", kappa_ga, true)?;
+        derived(
+            "shear parameter Phi = 12 EI / (kappa G A L^2) of the shortest element",
+            12.0 * self.ei_nmm2 / (kappa_ga * l_mm * l_mm),
+            false,
         )?;
-        if !(1..=1000).contains(&self.max_newton_iterations) {
-            return Err(PlantError::invalid_parameter(
-                "max_newton_iterations",
-                self.max_newton_iterations,
-                "an integer in 1..=1000",
-            ));
-        }
-        positive(
-            "lateral_deflection_bound_mm",
-            self.lateral_deflection_bound_mm,
+        derived(
+            "axial stiffness EA / L of the shortest element",
+            e * self.area_mm2 / l_mm,
+            true,
         )?;
-        Ok(())
+        derived(
+            "bending stiffness 12 EI / L^3 of the shortest element",
+            12.0 * self.ei_nmm2 / (l_mm * l_mm * l_mm),
+            true,
+        )?;
+        let heaviest = self.vertebra_mass_t
+            + self.loads_n.iter().fold(0.0f64, |m, p| m.max(p.abs()))
+                / crate::plant::STANDARD_GRAVITY_MM_PER_S2;
+        derived(
+            "rotary inertia m r^2 of the heaviest vertebra",
+            heaviest * self.vertebra_radius_of_gyration_mm.powi(2),
+            false,
+        )
     }
 
     /// Young's modulus E = EI / I (N/mm²).

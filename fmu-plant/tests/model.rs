@@ -281,7 +281,7 @@ fn bad_parameters_are_rejected_naming_the_field_and_range() {
     .unwrap_err()
     .to_string();
     assert!(
-        msg.contains("ei_nmm2") && msg.contains("> 0") && !msg.contains('\n'),
+        msg.contains("ei_nmm2") && msg.contains("in [1e-16, 1e22]") && !msg.contains('\n'),
         "{msg}"
     );
 }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NeuroFuzzyController" guid="{328a8164-b176-5293-869b-1099c761c8e4}" description="Ten SISO fuzzy neuro-controllers with emotional-learning critics (Sharifzadeh-Kermani et al. 2020, Eqs. 5-10), one per trunk muscle, driving the lumbar spine&apos;s lateral posture to its targets" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NeuroFuzzyController" guid="{18983ace-0691-5396-bb25-d2988ec61939}" description="Ten SISO fuzzy neuro-controllers with emotional-learning critics (Sharifzadeh-Kermani et al. 2020, Eqs. 5-10), one per trunk muscle, driving the lumbar spine&apos;s lateral posture to its targets" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="NeuroFuzzyController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -33,6 +33,11 @@
     <Category name="logAll" description="All messages"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="20.0" stepSize="0.001"/>
+  <VendorAnnotations>
+    <Tool name="fmi-export">
+      <StepSizeLimits maxCommunicationStepSize="1000000.0"/>
+    </Tool>
+  </VendorAnnotations>
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="target.L1.z" valueReference="0" description="target lateral coordinate Z of the node (decided: Table 2, the paper&apos;s target posture) [-100, 100] mm" causality="parameter" variability="tunable" initial="exact">

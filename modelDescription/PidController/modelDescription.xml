@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PidController" guid="{9b406c5e-577f-5054-9367-802e850323d7}" description="One PID loop per lumbar level driving the left or the right muscle (never both), a conventional alternative to the NeuroFuzzyController on the same ports" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PidController" guid="{7a56572c-5c06-5fee-8973-f2c1d7ad94cb}" description="One PID loop per lumbar level driving the left or the right muscle (never both), a conventional alternative to the NeuroFuzzyController on the same ports" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PidController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -33,6 +33,11 @@
     <Category name="logAll" description="All messages"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="20.0" stepSize="0.001"/>
+  <VendorAnnotations>
+    <Tool name="fmi-export">
+      <StepSizeLimits maxCommunicationStepSize="1000000.0"/>
+    </Tool>
+  </VendorAnnotations>
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="target.L1.z" valueReference="0" description="target lateral coordinate Z of the node (decided: Table 2, the paper&apos;s target posture) [-100, 100] mm" causality="parameter" variability="tunable" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SpinePlant" guid="{ff2dcc38-c66a-5e18-a2e5-5717de9d1e53}" description="2D corotational beam-column FE model of the lumbar spine (frontal plane, L1-S1) with ten Hill muscles and ramped gravity loads (Sharifzadeh-Kermani et al. 2020)" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SpinePlant" guid="{82a7d23e-69a5-5810-aa23-708150cec9fa}" description="2D corotational beam-column FE model of the lumbar spine (frontal plane, L1-S1) with ten Hill muscles and ramped gravity loads (Sharifzadeh-Kermani et al. 2020)" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SpinePlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -57,38 +57,43 @@
     <Category name="logAll" description="All messages"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="20.0" stepSize="0.01"/>
+  <VendorAnnotations>
+    <Tool name="fmi-export">
+      <StepSizeLimits maxCommunicationStepSize="100.0"/>
+    </Tool>
+  </VendorAnnotations>
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="load.L1.P" valueReference="0" description="Gravitational load P at L1 (N), acting in -X, ramped linearly from 0 over load.ramp_time then held (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="635.0"/>
+      <Real unit="N" min="-100000.0" max="100000.0" start="635.0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="load.L2.P" valueReference="1" description="Gravitational load P at L2 (N), acting in -X, ramped linearly from 0 over load.ramp_time then held (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="load.L3.P" valueReference="2" description="Gravitational load P at L3 (N), acting in -X, ramped linearly from 0 over load.ramp_time then held (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="load.L4.P" valueReference="3" description="Gravitational load P at L4 (N), acting in -X, ramped linearly from 0 over load.ramp_time then held (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="load.L5.P" valueReference="4" description="Gravitational load P at L5 (N), acting in -X, ramped linearly from 0 over load.ramp_time then held (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="load.ramp_time" valueReference="5" description="Duration of the linear load ramp from 0 to P, starting at the experiment&apos;s start time (s); 0 = step load (Table 1: 0.2 s)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.2"/>
+      <Real unit="s" min="0.0" max="1000000.0" start="0.2"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="muscle.origin_distance" valueReference="6" description="Lateral distance D of the muscle origins (mm, &gt; 0): origins at (X = 0, Z = -D) left and (0, +D) right (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" min="0.0" start="50.0"/>
+      <Real unit="mm" min="0.001" max="10000.0" start="50.0"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="muscle.f_max" valueReference="7" description="Maximum muscle force f_max of Eq. 1 (N, paper 800)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="0.0" start="800.0"/>
+      <Real unit="N" min="0.0" max="10000.0" start="800.0"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="muscle.passive" valueReference="8" description="Include the passive force f_p of Eq. 4 (the model spec decides off: the paper&apos;s Table 3 does not show it)" causality="parameter" variability="fixed" initial="exact">
@@ -96,79 +101,79 @@
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="beam.EI" valueReference="9" description="Flexural rigidity EI of the beam-column (N.mm2, &gt; 0; paper 1.9e6)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.mm2" min="0.0" start="1900000.0"/>
+      <Real unit="N.mm2" min="1e-16" max="1e22" start="1900000.0"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="beam.A" valueReference="10" description="Cross-sectional area A (mm2, &gt; 0; paper 1225, a 35 mm square); EA = (EI / I) A" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm2" min="0.0" start="1225.0"/>
+      <Real unit="mm2" min="1e-6" max="100000000.0" start="1225.0"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="beam.I" valueReference="11" description="Second moment of area I (mm4, &gt; 0) giving Young&apos;s modulus E = EI / I (35^4/12 for the paper&apos;s 35 mm square)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm4" min="0.0" start="125052.08333333333"/>
+      <Real unit="mm4" min="1e-13" max="1000000000000000.0" start="125052.08333333333"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="beam.poisson_ratio" valueReference="12" description="Poisson ratio nu (&gt; -1, &lt;= 0.5) for the shear modulus G = E / (2 (1 + nu)) (decided 0.3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-1.0" max="0.5" start="0.3"/>
+    <ScalarVariable name="beam.poisson_ratio" valueReference="12" description="Poisson ratio nu (&gt; -1, &lt;= 0.5; min is the number next above -1) for the shear modulus G = E / (2 (1 + nu)) (decided 0.3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="-0.9999999999999999" max="0.5" start="0.3"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="beam.shear_coefficient" valueReference="13" description="Timoshenko shear coefficient kappa (&gt; 0; decided 5/6)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="0.8333333333333334"/>
+      <Real unit="1" min="0.01" max="1.0" start="0.8333333333333334"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="beam.theory" valueReference="14" description="Local beam law: 0 = Timoshenko (shear-deformable), 1 = Euler-Bernoulli (shear-rigid)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="beam.elements_per_segment" valueReference="15" description="Beam elements per vertebral segment (1..4096; paper 1); intermediate nodes lie on the straight chord" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="4096" start="1"/>
+    <ScalarVariable name="beam.elements_per_segment" valueReference="15" description="Beam elements per vertebral segment (paper 1); intermediate nodes lie on the straight chord" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="64" start="1"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="geometry.L1.X" valueReference="16" description="Reference (stress-free) vertical position X of L1 (mm, Table 2); S1 is at (0, 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" start="190.0"/>
+      <Real unit="mm" min="-10000.0" max="10000.0" start="190.0"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="geometry.L1.Z" valueReference="17" description="Reference (stress-free) lateral position Z of L1 (mm, + right; Table 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" start="10.0"/>
+      <Real unit="mm" min="-10000.0" max="10000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="geometry.L2.X" valueReference="18" description="Reference (stress-free) vertical position X of L2 (mm, Table 2); S1 is at (0, 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" start="150.0"/>
+      <Real unit="mm" min="-10000.0" max="10000.0" start="150.0"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="geometry.L2.Z" valueReference="19" description="Reference (stress-free) lateral position Z of L2 (mm, + right; Table 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" start="6.2"/>
+      <Real unit="mm" min="-10000.0" max="10000.0" start="6.2"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="geometry.L3.X" valueReference="20" description="Reference (stress-free) vertical position X of L3 (mm, Table 2); S1 is at (0, 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" start="105.0"/>
+      <Real unit="mm" min="-10000.0" max="10000.0" start="105.0"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="geometry.L3.Z" valueReference="21" description="Reference (stress-free) lateral position Z of L3 (mm, + right; Table 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" start="3.0"/>
+      <Real unit="mm" min="-10000.0" max="10000.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="geometry.L4.X" valueReference="22" description="Reference (stress-free) vertical position X of L4 (mm, Table 2); S1 is at (0, 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" start="80.0"/>
+      <Real unit="mm" min="-10000.0" max="10000.0" start="80.0"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="geometry.L4.Z" valueReference="23" description="Reference (stress-free) lateral position Z of L4 (mm, + right; Table 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" start="1.7"/>
+      <Real unit="mm" min="-10000.0" max="10000.0" start="1.7"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="geometry.L5.X" valueReference="24" description="Reference (stress-free) vertical position X of L5 (mm, Table 2); S1 is at (0, 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" start="38.0"/>
+      <Real unit="mm" min="-10000.0" max="10000.0" start="38.0"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="geometry.L5.Z" valueReference="25" description="Reference (stress-free) lateral position Z of L5 (mm, + right; Table 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" start="0.4"/>
+      <Real unit="mm" min="-10000.0" max="10000.0" start="0.4"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="mass.density" valueReference="26" description="Beam density lumped to the nodes (t/mm3 = 1e12 kg/m3; 1.1e-9 t/mm3 = 1100 kg/m3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="t/mm3" min="0.0" start="1.1e-9"/>
+      <Real unit="t/mm3" min="0.0" max="1e-7" start="1.1e-9"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="mass.vertebra" valueReference="27" description="Lumped mass at each vertebra node L1..L5 (t = 1000 kg; 1e-3 t = 1 kg); with the carried mass it sets how fast the unstable open-loop column falls" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="t" min="0.0" start="0.05"/>
+      <Real unit="t" min="0.0" max="1.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="mass.carried_from_loads" valueReference="28" description="Each vertebra node also carries the mass whose weight is its load, P / g (g = 9806.65 mm/s2): the upper-body mass the paper represents by forces only (case 1: 64.7 kg at L1)" causality="parameter" variability="fixed" initial="exact">
@@ -176,15 +181,15 @@
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="mass.vertebra_radius_of_gyration" valueReference="29" description="Radius of gyration of each vertebra mass about its node (mm), rotary inertia m r^2 (35/sqrt(6) for a 35 mm square block)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" min="0.0" start="14.288690166235208"/>
+      <Real unit="mm" min="0.0" max="10000.0" start="14.288690166235208"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="damping.rayleigh_alpha" valueReference="30" description="Mass-proportional Rayleigh damping alpha (1/s) in C = alpha M + beta K0, M with the carried mass (stands for the surrounding tissue&apos;s damping)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="50.0"/>
+      <Real unit="1/s" min="0.0" max="1000000.0" start="50.0"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="damping.rayleigh_beta" valueReference="31" description="Stiffness-proportional Rayleigh damping beta (s), K0 the reference linear stiffness" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.0"/>
+      <Real unit="s" min="0.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="integrator.rho_infinity" valueReference="32" description="Spectral radius at infinity of the generalised-alpha integrator, in [0, 1] (1 = no numerical dissipation)" causality="parameter" variability="fixed" initial="exact">
@@ -192,27 +197,27 @@
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="integrator.max_substep" valueReference="33" description="Largest internal sub-step (s, &gt; 0); a communication step is split evenly" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.001"/>
+      <Real unit="s" min="1e-9" max="1.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="integrator.min_substep" valueReference="34" description="Smallest sub-step of the halving on Newton failure (s, &gt; 0, &lt;= max_substep)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="1e-6"/>
+      <Real unit="s" min="1e-12" max="1.0" start="1e-6"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="integrator.newton_tolerance" valueReference="35" description="Newton convergence bound on the infinity norm of the dynamic residual (N, N.mm on rotations; &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="0.0" start="1e-7"/>
+      <Real unit="N" min="1e-12" max="1000.0" start="1e-7"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable name="integrator.newton_increment_tolerance" valueReference="36" description="Second Newton criterion: a correction with infinity norm below this (mm, rad), from a residual within 100 x newton_tolerance, ends the iteration (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" min="0.0" start="1e-8"/>
+      <Real unit="mm" min="1e-15" max="1.0" start="1e-8"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="integrator.max_newton_iterations" valueReference="37" description="Newton iterations per sub-step before it is halved (1..1000)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="integrator.max_newton_iterations" valueReference="37" description="Newton iterations per sub-step before it is halved" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="1000" start="30"/>
     </ScalarVariable>
     <!-- index 39 -->
     <ScalarVariable name="stability.lateral_deflection_bound" valueReference="38" description="Instability bound: a vertebra node&apos;s |Z - Z_ref| beyond it stops the simulation with fmi2Discard (mm, &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" min="0.0" start="5.0"/>
+      <Real unit="mm" min="1e-6" max="10000.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable name="muscle.L1_left.activation" valueReference="39" description="Activation of muscle L1_left (1, in [0, 1]; values outside are clamped with a warning)" causality="input" variability="continuous">
@@ -256,23 +261,23 @@
     </ScalarVariable>
     <!-- index 50 -->
     <ScalarVariable name="load.L1.extra" valueReference="49" description="Extra load at L1 (N, -X direction, added to the ramped gravity load; perturbations)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable name="load.L2.extra" valueReference="50" description="Extra load at L2 (N, -X direction, added to the ramped gravity load; perturbations)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 52 -->
     <ScalarVariable name="load.L3.extra" valueReference="51" description="Extra load at L3 (N, -X direction, added to the ramped gravity load; perturbations)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 53 -->
     <ScalarVariable name="load.L4.extra" valueReference="52" description="Extra load at L4 (N, -X direction, added to the ramped gravity load; perturbations)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable name="load.L5.extra" valueReference="53" description="Extra load at L5 (N, -X direction, added to the ramped gravity load; perturbations)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 55 -->
     <ScalarVariable name="node.L1.x" valueReference="54" description="Vertical position X of L1 (mm)" causality="output" variability="continuous" initial="calculated">

@@ -112,6 +112,43 @@ impl SpinePlant {
     }
 }
 
+/// The largest communication step (s) SpinePlant declares: with the default mesh (15 dofs) and
+/// sub-step (1 ms) it is 1e5 sub-steps, 1.5e6 dof-sub-steps, within [`MAX_DOF_SUBSTEPS_PER_STEP`].
+pub const MAX_COMMUNICATION_STEP_S: f64 = 100.0;
+
+/// The most work one `fmi2DoStep` may take, in sub-steps times dofs: 2e6, about 0.2-0.6 s at the
+/// measured 110-290 ns per dof and sub-step of a converging Newton iteration (the plant at opt-level 2,
+/// 15 to 15 360 dofs, on this project's shared machine). A step that needs more is refused before any work, naming what to
+/// change, instead of running for minutes.
+pub const MAX_DOF_SUBSTEPS_PER_STEP: f64 = 2e6;
+
+/// Refuses a step of `step_s` (s) whose sub-steps would exceed [`MAX_DOF_SUBSTEPS_PER_STEP`] or would
+/// not change the plant's time `time_s` (s).
+fn check_step_cost(plant: &Plant, time_s: f64, step_s: f64) -> Result<(), ModelError> {
+    let p = plant.params();
+    let substeps = (step_s / p.max_substep_s).ceil().max(1.0);
+    let work = substeps * plant.n_dofs() as f64;
+    if work > MAX_DOF_SUBSTEPS_PER_STEP {
+        return Err(ModelError::error(format!(
+            "a step of {step_s:e} s is {substeps:e} sub-steps of at most integrator.max_substep = {:e} s \
+             on {} dofs, more than the {MAX_DOF_SUBSTEPS_PER_STEP:e} dof-sub-steps one call affords; \
+             take steps of at most {:e} s, or raise integrator.max_substep or lower \
+             beam.elements_per_segment",
+            p.max_substep_s,
+            plant.n_dofs(),
+            MAX_DOF_SUBSTEPS_PER_STEP / plant.n_dofs() as f64 * p.max_substep_s
+        )));
+    }
+    let substep = step_s / substeps;
+    if time_s + substep <= time_s {
+        return Err(ModelError::error(format!(
+            "a sub-step of {substep:e} s does not change the plant's time {time_s:e} s (the resolution \
+             of f64 there); take longer steps"
+        )));
+    }
+    Ok(())
+}
+
 fn step_failure(e: PlantError) -> ModelError {
     match e {
         PlantError::Unstable { .. } => ModelError::discard(format!(
@@ -141,6 +178,7 @@ impl Model for SpinePlant {
                 step_size: Some(0.01),
             },
             can_handle_variable_communication_step_size: true,
+            max_communication_step_size_s: MAX_COMMUNICATION_STEP_S,
         }
     }
 
@@ -198,6 +236,7 @@ impl Model for SpinePlant {
         let (Some(plant), Some(state)) = (&self.plant, &mut self.state) else {
             return Err(ModelError::error("internal error: plant without state"));
         };
+        check_step_cost(plant, state.time_s, step)?;
         let report = plant
             .advance(state, &self.inputs, step)
             .map_err(step_failure)?;

@@ -6,6 +6,7 @@ use fmi_export::Variable;
 use fmi_export::units::{self, Unit};
 use fmu_plant::BeamTheory;
 use fmu_plant::names::{MUSCLE_NAMES, NODE_NAMES, SEGMENT_NAMES};
+use fmu_plant::params::limits::*;
 
 /// Second moment of area, mm⁴ = 1e-12 m⁴.
 pub const MM4: Unit = Unit::mechanical("mm4", 0, 4, 0, 0, 1e-12);
@@ -70,8 +71,8 @@ fn parameters() -> Vec<V> {
                  then held (Table 1)"
             ),
             units::N,
-            None,
-            None,
+            Some(-MAX_LOAD_N),
+            Some(MAX_LOAD_N),
             |p| p.loads_n[i]
         ));
     }
@@ -81,7 +82,7 @@ fn parameters() -> Vec<V> {
          load (Table 1: 0.2 s)",
         units::S,
         Some(0.0),
-        None,
+        Some(MAX_RAMP_TIME_S),
         |p| p.ramp_time_s
     ));
     v.push(param!(
@@ -89,8 +90,8 @@ fn parameters() -> Vec<V> {
         "Lateral distance D of the muscle origins (mm, > 0): origins at (X = 0, Z = -D) left and (0, +D) right \
          (Table 1)",
         units::MM,
-        Some(0.0),
-        None,
+        Some(MIN_ORIGIN_DISTANCE_MM),
+        Some(MAX_LENGTH_MM),
         |p| p.origin_distance_mm
     ));
     v.push(param!(
@@ -98,7 +99,7 @@ fn parameters() -> Vec<V> {
         "Maximum muscle force f_max of Eq. 1 (N, paper 800)",
         units::N,
         Some(0.0),
-        None,
+        Some(MAX_F_MAX_N),
         |p| p.f_max_n
     ));
     v.push(V::boolean_parameter(
@@ -115,40 +116,40 @@ fn parameters() -> Vec<V> {
         "beam.EI",
         "Flexural rigidity EI of the beam-column (N.mm2, > 0; paper 1.9e6)",
         units::N_MM2,
-        Some(0.0),
-        None,
+        Some(EI_RANGE_NMM2.0),
+        Some(EI_RANGE_NMM2.1),
         |p| p.ei_nmm2
     ));
     v.push(param!(
         "beam.A",
         "Cross-sectional area A (mm2, > 0; paper 1225, a 35 mm square); EA = (EI / I) A",
         units::MM2,
-        Some(0.0),
-        None,
+        Some(AREA_RANGE_MM2.0),
+        Some(AREA_RANGE_MM2.1),
         |p| p.area_mm2
     ));
     v.push(param!(
         "beam.I",
         "Second moment of area I (mm4, > 0) giving Young's modulus E = EI / I (35^4/12 for the paper's 35 mm square)",
         MM4,
-        Some(0.0),
-        None,
+        Some(SECOND_MOMENT_RANGE_MM4.0),
+        Some(SECOND_MOMENT_RANGE_MM4.1),
         |p| p.second_moment_mm4
     ));
     v.push(param!(
         "beam.poisson_ratio",
-        "Poisson ratio nu (> -1, <= 0.5) for the shear modulus G = E / (2 (1 + nu)) (decided 0.3)",
+        "Poisson ratio nu (> -1, <= 0.5; min is the number next above -1) for the shear modulus G = E / (2 (1 + nu)) (decided 0.3)",
         units::ONE,
-        Some(-1.0),
-        Some(0.5),
+        Some(POISSON_RATIO_RANGE.0),
+        Some(POISSON_RATIO_RANGE.1),
         |p| p.poisson_ratio
     ));
     v.push(param!(
         "beam.shear_coefficient",
         "Timoshenko shear coefficient kappa (> 0; decided 5/6)",
         units::ONE,
-        Some(0.0),
-        None,
+        Some(SHEAR_COEFFICIENT_RANGE.0),
+        Some(SHEAR_COEFFICIENT_RANGE.1),
         |p| p.shear_coefficient
     ));
     v.push(
@@ -173,9 +174,9 @@ fn parameters() -> Vec<V> {
     );
     v.push(integer_count(
         "beam.elements_per_segment",
-        "Beam elements per vertebral segment (1..4096; paper 1); intermediate nodes lie on the straight chord",
+        "Beam elements per vertebral segment (paper 1); intermediate nodes lie on the straight chord",
         1,
-        4096,
+        MAX_ELEMENTS_PER_SEGMENT as i32,
         |p| p.elements_per_segment,
         |p, n| p.elements_per_segment = n,
     ));
@@ -184,16 +185,16 @@ fn parameters() -> Vec<V> {
             format!("geometry.{node}.X"),
             format!("Reference (stress-free) vertical position X of {node} (mm, Table 2); S1 is at (0, 0)"),
             units::MM,
-            None,
-            None,
+            Some(-MAX_LENGTH_MM),
+            Some(MAX_LENGTH_MM),
             |p| p.node_x_mm[i]
         ));
         v.push(param!(
             format!("geometry.{node}.Z"),
             format!("Reference (stress-free) lateral position Z of {node} (mm, + right; Table 2)"),
             units::MM,
-            None,
-            None,
+            Some(-MAX_LENGTH_MM),
+            Some(MAX_LENGTH_MM),
             |p| p.node_z_mm[i]
         ));
     }
@@ -202,7 +203,7 @@ fn parameters() -> Vec<V> {
         "Beam density lumped to the nodes (t/mm3 = 1e12 kg/m3; 1.1e-9 t/mm3 = 1100 kg/m3)",
         units::TONNE_PER_MM3,
         Some(0.0),
-        None,
+        Some(MAX_DENSITY_T_PER_MM3),
         |p| p.density_t_per_mm3
     ));
     v.push(param!(
@@ -211,7 +212,7 @@ fn parameters() -> Vec<V> {
          unstable open-loop column falls",
         units::TONNE,
         Some(0.0),
-        None,
+        Some(MAX_VERTEBRA_MASS_T),
         |p| p.vertebra_mass_t
     ));
     v.push(V::boolean_parameter(
@@ -230,7 +231,7 @@ fn parameters() -> Vec<V> {
         "Radius of gyration of each vertebra mass about its node (mm), rotary inertia m r^2 (35/sqrt(6) for a 35 mm square block)",
         units::MM,
         Some(0.0),
-        None,
+        Some(MAX_LENGTH_MM),
         |p| p.vertebra_radius_of_gyration_mm
     ));
     v.push(param!(
@@ -239,7 +240,7 @@ fn parameters() -> Vec<V> {
          (stands for the surrounding tissue's damping)",
         units::PER_S,
         Some(0.0),
-        None,
+        Some(MAX_RAYLEIGH_ALPHA_PER_S),
         |p| p.rayleigh_alpha_per_s
     ));
     v.push(param!(
@@ -247,7 +248,7 @@ fn parameters() -> Vec<V> {
         "Stiffness-proportional Rayleigh damping beta (s), K0 the reference linear stiffness",
         units::S,
         Some(0.0),
-        None,
+        Some(MAX_RAYLEIGH_BETA_S),
         |p| p.rayleigh_beta_s
     ));
     v.push(param!(
@@ -263,16 +264,16 @@ fn parameters() -> Vec<V> {
         "integrator.max_substep",
         "Largest internal sub-step (s, > 0); a communication step is split evenly",
         units::S,
-        Some(0.0),
-        None,
+        Some(MAX_SUBSTEP_RANGE_S.0),
+        Some(MAX_SUBSTEP_RANGE_S.1),
         |p| p.max_substep_s
     ));
     v.push(param!(
         "integrator.min_substep",
         "Smallest sub-step of the halving on Newton failure (s, > 0, <= max_substep)",
         units::S,
-        Some(0.0),
-        None,
+        Some(MIN_SUBSTEP_RANGE_S.0),
+        Some(MIN_SUBSTEP_RANGE_S.1),
         |p| p.min_substep_s
     ));
     v.push(param!(
@@ -280,8 +281,8 @@ fn parameters() -> Vec<V> {
         "Newton convergence bound on the infinity norm of the dynamic residual (N, N.mm on rotations; \
          > 0)",
         units::N,
-        Some(0.0),
-        None,
+        Some(NEWTON_TOLERANCE_RANGE_N.0),
+        Some(NEWTON_TOLERANCE_RANGE_N.1),
         |p| p.newton_tolerance_n
     ));
     v.push(param!(
@@ -289,15 +290,15 @@ fn parameters() -> Vec<V> {
         "Second Newton criterion: a correction with infinity norm below this (mm, rad), from a residual \
          within 100 x newton_tolerance, ends the iteration (> 0)",
         units::MM,
-        Some(0.0),
-        None,
+        Some(NEWTON_INCREMENT_TOLERANCE_RANGE_MM.0),
+        Some(NEWTON_INCREMENT_TOLERANCE_RANGE_MM.1),
         |p| p.newton_increment_tolerance_mm
     ));
     v.push(integer_count(
         "integrator.max_newton_iterations",
-        "Newton iterations per sub-step before it is halved (1..1000)",
-        1,
-        1000,
+        "Newton iterations per sub-step before it is halved",
+        NEWTON_ITERATIONS_RANGE.0 as i32,
+        NEWTON_ITERATIONS_RANGE.1 as i32,
         |p| p.max_newton_iterations,
         |p, n| p.max_newton_iterations = n,
     ));
@@ -306,8 +307,8 @@ fn parameters() -> Vec<V> {
         "Instability bound: a vertebra node's |Z - Z_ref| beyond it stops the simulation with fmi2Discard \
          (mm, > 0)",
         units::MM,
-        Some(0.0),
-        None,
+        Some(LATERAL_DEFLECTION_BOUND_RANGE_MM.0),
+        Some(LATERAL_DEFLECTION_BOUND_RANGE_MM.1),
         |p| p.lateral_deflection_bound_mm
     ));
     v
@@ -338,11 +339,18 @@ fn inputs() -> Vec<V> {
             units::N,
             move |m: &SpinePlant| m.inputs.extra_load_n[i],
             move |m: &mut SpinePlant, p| {
+                if !(-MAX_LOAD_N..=MAX_LOAD_N).contains(&p) {
+                    return Err(format!(
+                        "{p:e} N is outside its range [{:e}, {MAX_LOAD_N:e}] N",
+                        -MAX_LOAD_N
+                    ));
+                }
                 m.inputs.extra_load_n[i] = p;
                 m.input_changed();
                 Ok(())
             },
-        ));
+        )
+        .range(Some(-MAX_LOAD_N), Some(MAX_LOAD_N)));
     }
     v
 }

@@ -262,7 +262,15 @@ fn out_of_range_parameters(fmu: &Fmu) {
         if p.causality != Causality::Parameter {
             continue;
         }
-        let outside = [p.min.map(|lo| lo - 1.0), p.max.map(|hi| hi + 1.0)];
+        // 1 beyond the bound, and for a Real a millionth of it more, as 1 is lost in rounding at 1e22.
+        let margin = |bound: f64| match p.ty {
+            ScalarType::Real => bound.abs().mul_add(1e-6, 1.0),
+            _ => 1.0,
+        };
+        let outside = [
+            p.min.map(|lo| lo - margin(lo)),
+            p.max.map(|hi| hi + margin(hi)),
+        ];
         for value in outside.into_iter().flatten() {
             let i = fmu.instantiate();
             let status = match p.ty {

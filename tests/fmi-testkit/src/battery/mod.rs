@@ -5,6 +5,7 @@
 mod calls;
 mod memory;
 mod states;
+mod steps;
 mod symbols;
 mod threads;
 mod values;
@@ -12,6 +13,7 @@ mod values;
 pub use calls::bad_calls;
 pub use memory::memory_stays_flat;
 pub use states::states;
+pub use steps::absurd_steps;
 pub use symbols::exports_exactly_the_fmi2_functions;
 pub use threads::threads;
 pub use values::non_finite_values;
@@ -153,6 +155,13 @@ macro_rules! ffi_batteries {
         #[test]
         fn nan_and_infinite_values_never_give_non_finite_outputs() {
             $crate::battery::non_finite_values(fmu(), &$scenario);
+        }
+
+        #[test]
+        fn absurd_steps_are_refused_and_extreme_inputs_never_give_non_finite_outputs() {
+            let max_step_s =
+                <$model as $crate::fmi_export::Model>::info().max_communication_step_size_s;
+            $crate::battery::absurd_steps(fmu(), &$scenario, max_step_s);
         }
 
         #[test]
