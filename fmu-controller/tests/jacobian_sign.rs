@@ -18,6 +18,7 @@ fn each_muscle_moves_its_node_toward_the_sign_the_controller_assumes() {
             let mut inputs = PlantInputs {
                 activation: [0.0; 10],
                 extra_load_n: [0.0; 5],
+                extra_moment_nmm: [0.0; 5],
             };
             inputs.activation[muscle] = 0.01;
             let level = level_of_muscle(muscle);

@@ -47,8 +47,18 @@ fn holding_activations(plant: &Plant) -> [f64; 5] {
             let mut sm = s;
             sp[k] += h;
             sm[k] -= h;
-            let rp = plant.static_residual(&u, &activations_from_signed(&sp), t, &[0.0; 5]);
-            let rm = plant.static_residual(&u, &activations_from_signed(&sm), t, &[0.0; 5]);
+            let rp = plant.static_residual(
+                &u,
+                &activations_from_signed(&sp),
+                t,
+                &fmu_plant::dynamics::ExtraLoads::NONE,
+            );
+            let rm = plant.static_residual(
+                &u,
+                &activations_from_signed(&sm),
+                t,
+                &fmu_plant::dynamics::ExtraLoads::NONE,
+            );
             for i in 0..n {
                 big[(i, n + k)] = (rp[i] - rm[i]) / (2.0 * h);
             }

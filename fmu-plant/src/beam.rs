@@ -26,7 +26,8 @@ pub struct Section {
 }
 
 impl Section {
-    /// The section of `params`: E = EI/I, EA = E·A, κGA = κ·E/(2(1+ν))·A (∞ for Euler-Bernoulli).
+    /// The section of `params`: E = f·EI/I, EI·f, EA = E·A, κGA = κ·E/(2(1+ν))·A (∞ for
+    /// Euler-Bernoulli), f the stiffness factor.
     pub fn from_params(params: &PlantParams) -> Self {
         let e = params.youngs_modulus_n_per_mm2();
         let kappa_ga_n = match params.theory {
@@ -37,7 +38,7 @@ impl Section {
         };
         Section {
             ea_n: e * params.area_mm2,
-            ei_nmm2: params.ei_nmm2,
+            ei_nmm2: params.flexural_rigidity_nmm2(),
             kappa_ga_n,
         }
     }

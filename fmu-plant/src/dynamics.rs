@@ -92,6 +92,36 @@ pub struct PlantInputs {
     pub activation: [f64; N_MUSCLES],
     /// Extra load at L1..L5 (N, -X direction, added to the ramped gravity load; perturbations).
     pub extra_load_n: [f64; N_LEVELS],
+    /// External moment at L1..L5 (N·mm, + from +X toward +Z, the sense of θ; perturbations).
+    #[serde(default)]
+    pub extra_moment_nmm: [f64; N_LEVELS],
+}
+
+impl PlantInputs {
+    /// The perturbation loads of these inputs.
+    pub fn extra_loads(&self) -> ExtraLoads {
+        ExtraLoads {
+            force_n: self.extra_load_n,
+            moment_nmm: self.extra_moment_nmm,
+        }
+    }
+}
+
+/// External perturbation loads at the vertebra nodes, beside the ramped gravity loads.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct ExtraLoads {
+    /// Force at L1..L5 (N, -X direction, added to the gravity load; no carried mass).
+    pub force_n: [f64; N_LEVELS],
+    /// Moment at L1..L5 (N·mm, + from +X toward +Z, the sense of θ).
+    pub moment_nmm: [f64; N_LEVELS],
+}
+
+impl ExtraLoads {
+    /// No perturbation.
+    pub const NONE: ExtraLoads = ExtraLoads {
+        force_n: [0.0; N_LEVELS],
+        moment_nmm: [0.0; N_LEVELS],
+    };
 }
 
 /// What one `advance` call did.
@@ -293,7 +323,7 @@ impl Plant {
                 self.integrate(
                     ws,
                     &act,
-                    &inputs.extra_load_n,
+                    &inputs.extra_loads(),
                     state.time_s,
                     h_s,
                     &mut report,
@@ -323,6 +353,15 @@ impl Plant {
                     &format!("extra_load_n[{i}] ({})", NODE_NAMES[i]),
                     p,
                     "a finite load (N)",
+                ));
+            }
+        }
+        for (i, &m) in inputs.extra_moment_nmm.iter().enumerate() {
+            if !m.is_finite() {
+                return Err(PlantError::invalid_input(
+                    &format!("extra_moment_nmm[{i}] ({})", NODE_NAMES[i]),
+                    m,
+                    "a finite moment (N.mm)",
                 ));
             }
         }
@@ -386,7 +425,7 @@ impl Plant {
         &self,
         ws: &mut Workspace,
         act: &[f64; N_MUSCLES],
-        extra: &[f64; N_LEVELS],
+        extra: &ExtraLoads,
         t0_s: f64,
         h_s: f64,
         report: &mut StepReport,
@@ -476,7 +515,7 @@ impl Plant {
         &self,
         ws: &mut Workspace,
         act: &[f64; N_MUSCLES],
-        extra: &[f64; N_LEVELS],
+        extra: &ExtraLoads,
         t: f64,
         h: f64,
         report: &mut StepReport,
@@ -497,7 +536,8 @@ impl Plant {
         }
         let max_mass = self.mass.iter().fold(0.0f64, |m, &x| m.max(x));
         let ref_force: f64 = p.loads_n.iter().map(|x| x.abs()).sum::<f64>()
-            + extra.iter().map(|x| x.abs()).sum::<f64>()
+            + extra.force_n.iter().map(|x| x.abs()).sum::<f64>()
+            + extra.moment_nmm.iter().map(|x| x.abs()).sum::<f64>()
             + p.f_max_n
                 * (1.5 * act.iter().sum::<f64>() + if p.passive_force { 10.0 } else { 0.0 });
         // Round-off floor of the residual: inertia and force terms at 1e-14 / 1e-13 relative.
@@ -573,7 +613,7 @@ impl Plant {
         &self,
         ws: &mut Workspace,
         act: &[f64; N_MUSCLES],
-        extra: &[f64; N_LEVELS],
+        extra: &ExtraLoads,
         t_alpha: f64,
         h: f64,
         report: &mut StepReport,
@@ -587,7 +627,7 @@ impl Plant {
         ws.ua.copy_from_slice(&ws.key_u);
         ws.va.copy_from_slice(&ws.key_v);
         let (key_act, key_h) = (ws.key_act, ws.key_h);
-        self.residual(ws, &key_act, &[0.0; N_LEVELS], 0.0, true, key_h);
+        self.residual(ws, &key_act, &ExtraLoads::NONE, 0.0, true, key_h);
         report.residual_evaluations += 1;
         report.tangent_updates += 1;
         let GeneralisedAlpha {
@@ -608,7 +648,14 @@ impl Plant {
     fn rebuild_matrix(&self, ws: &mut Workspace, key: &NewtonMatrixKey) {
         ws.ua.copy_from_slice(&key.displacement);
         ws.va.copy_from_slice(&key.velocity);
-        self.residual(ws, &key.activation, &[0.0; N_LEVELS], 0.0, true, key.step_s);
+        self.residual(
+            ws,
+            &key.activation,
+            &ExtraLoads::NONE,
+            0.0,
+            true,
+            key.step_s,
+        );
     }
 
     /// Newmark kinematics of the iterate ws.u: a, v and the α-point values ua, va.
@@ -630,7 +677,7 @@ impl Plant {
         &self,
         ws: &mut Workspace,
         act: &[f64; N_MUSCLES],
-        extra: &[f64; N_LEVELS],
+        extra: &ExtraLoads,
         t_alpha: f64,
         tangent: bool,
         h: f64,

@@ -23,7 +23,9 @@ pub mod params;
 pub mod plant;
 pub mod statics;
 
-pub use dynamics::{GeneralisedAlpha, NewtonMatrixKey, PlantInputs, PlantState, StepReport};
+pub use dynamics::{
+    ExtraLoads, GeneralisedAlpha, NewtonMatrixKey, PlantInputs, PlantState, StepReport,
+};
 pub use error::PlantError;
 pub use outputs::{MuscleOutput, NodeOutput, PlantOutputs, SegmentOutput};
 pub use params::{BeamTheory, PlantParams};

@@ -19,6 +19,9 @@ pub mod limits {
     /// Largest |P| of a gravitational load (N): ten times the few kN of the largest compression
     /// estimated for the lumbar spine, ten times f_max's [`MAX_F_MAX_N`] scale at most.
     pub const MAX_LOAD_N: f64 = 1e5;
+    /// Largest |M| of an external moment at a vertebra (N·mm): [`MAX_LOAD_N`] at a 1 m arm, five
+    /// times the column's length.
+    pub const MAX_MOMENT_NMM: f64 = 1e8;
     /// Longest load ramp (s): any finite ramp is finite arithmetic (t / T clamped to [0, 1]); 1e6 s
     /// is longer than any experiment.
     pub const MAX_RAMP_TIME_S: f64 = 1e6;
@@ -41,6 +44,9 @@ pub mod limits {
     /// Flexural rigidity EI (N·mm²): the extremes of E times those of I (1e-3 × 1e-13 and
     /// 1e7 × 1e15); the combination is checked through E.
     pub const EI_RANGE_NMM2: (f64, f64) = (1e-16, 1e22);
+    /// Stiffness factor f (1): six decades either way of the column given by EI, A and I; the
+    /// modulus f EI / I is checked against [`E_RANGE_N_PER_MM2`] as well.
+    pub const STIFFNESS_FACTOR_RANGE: (f64, f64) = (1e-6, 1e6);
     /// Poisson ratio ν: thermodynamics requires -1 < ν ≤ 0.5; the lower bound is the f64 next above -1
     /// (1 + ν = 1.1e-16, so G = E / (2 (1 + ν)) stays finite).
     pub const POISSON_RATIO_RANGE: (f64, f64) = (-1.0 + f64::EPSILON / 2.0, 0.5);
@@ -103,6 +109,11 @@ pub struct PlantParams {
     pub area_mm2: f64,
     /// Second moment of area I (mm⁴) used to get E = EI / I (default 35⁴/12, the 35 mm square).
     pub second_moment_mm4: f64,
+    /// Stiffness factor f (1): Young's modulus is f · EI / I, so EI, EA and κGA are all multiplied
+    /// by f (the paper's Fig. 7 perturbation, "reduced Young's modulus"). Default 1 (the paper's
+    /// column). Fixed for a run: the plant builds its reference stiffness K0 (Rayleigh β) and
+    /// section from it at initialisation, and a softer spine is studied from the start.
+    pub stiffness_factor: f64,
     /// Poisson ratio ν, for G = E / (2 (1 + ν)) (decided 0.3).
     pub poisson_ratio: f64,
     /// Timoshenko shear coefficient κ (decided 5/6).
@@ -187,6 +198,7 @@ impl Default for PlantParams {
             ei_nmm2: paper::EI_NMM2,
             area_mm2: paper::AREA_MM2,
             second_moment_mm4: paper::SECOND_MOMENT_MM4,
+            stiffness_factor: 1.0,
             poisson_ratio: 0.3,
             shear_coefficient: 5.0 / 6.0,
             theory: BeamTheory::Timoshenko,
@@ -288,6 +300,11 @@ impl PlantParams {
         )?;
         within("ei_nmm2", self.ei_nmm2, EI_RANGE_NMM2)?;
         within("area_mm2", self.area_mm2, AREA_RANGE_MM2)?;
+        within(
+            "stiffness_factor",
+            self.stiffness_factor,
+            STIFFNESS_FACTOR_RANGE,
+        )?;
         within(
             "second_moment_mm4",
             self.second_moment_mm4,
@@ -401,11 +418,15 @@ impl PlantParams {
         let e = self.youngs_modulus_n_per_mm2();
         if !(E_RANGE_N_PER_MM2.0..=E_RANGE_N_PER_MM2.1).contains(&e) {
             return Err(PlantError::invalid_parameter(
-                "ei_nmm2 / second_moment_mm4",
+                "stiffness_factor * ei_nmm2 / second_moment_mm4",
                 show(e),
                 &format!(
-                    "a Young's modulus E = EI / I in [{:e}, {:e}] N/mm2 (EI = {:e} N.mm2, I = {:e} mm4)",
-                    E_RANGE_N_PER_MM2.0, E_RANGE_N_PER_MM2.1, self.ei_nmm2, self.second_moment_mm4
+                    "a Young's modulus E = f EI / I in [{:e}, {:e}] N/mm2 (f = {}, EI = {:e} N.mm2, I = {:e} mm4)",
+                    E_RANGE_N_PER_MM2.0,
+                    E_RANGE_N_PER_MM2.1,
+                    show(self.stiffness_factor),
+                    self.ei_nmm2,
+                    self.second_moment_mm4
                 ),
             ));
         }
@@ -415,7 +436,7 @@ impl PlantParams {
         derived("shear rigidity kappa G A", kappa_ga, true)?;
         derived(
             "shear parameter Phi = 12 EI / (kappa G A L^2) of the shortest element",
-            12.0 * self.ei_nmm2 / (kappa_ga * l_mm * l_mm),
+            12.0 * self.flexural_rigidity_nmm2() / (kappa_ga * l_mm * l_mm),
             false,
         )?;
         derived(
@@ -425,7 +446,7 @@ impl PlantParams {
         )?;
         derived(
             "bending stiffness 12 EI / L^3 of the shortest element",
-            12.0 * self.ei_nmm2 / (l_mm * l_mm * l_mm),
+            12.0 * self.flexural_rigidity_nmm2() / (l_mm * l_mm * l_mm),
             true,
         )?;
         let heaviest = self.vertebra_mass_t
@@ -438,9 +459,14 @@ impl PlantParams {
         )
     }
 
-    /// Young's modulus E = EI / I (N/mm²).
+    /// Young's modulus E = f · EI / I (N/mm²), f the stiffness factor.
     pub fn youngs_modulus_n_per_mm2(&self) -> f64 {
-        self.ei_nmm2 / self.second_moment_mm4
+        self.stiffness_factor * self.ei_nmm2 / self.second_moment_mm4
+    }
+
+    /// The column's flexural rigidity f · EI (N·mm²), f the stiffness factor.
+    pub fn flexural_rigidity_nmm2(&self) -> f64 {
+        self.stiffness_factor * self.ei_nmm2
     }
 
     /// Shear modulus G = E / (2 (1 + ν)) (N/mm²).

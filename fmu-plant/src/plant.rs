@@ -7,7 +7,7 @@ use nalgebra::DMatrix;
 
 use crate::banded::BandMatrix;
 use crate::beam::{BeamElement, Section};
-use crate::dynamics::{GeneralisedAlpha, Workspace};
+use crate::dynamics::{ExtraLoads, GeneralisedAlpha, Workspace};
 use crate::error::PlantError;
 use crate::mesh::Mesh;
 use crate::muscle::Muscle;
@@ -305,7 +305,7 @@ impl Plant {
         v: Option<&[f64]>,
         activation: &[f64; N_MUSCLES],
         time_s: f64,
-        extra_load_n: &[f64; N_LEVELS],
+        extra: &ExtraLoads,
         f_net: &mut [f64],
         tangent: Option<TangentRequest<'_, S>>,
     ) {
@@ -321,7 +321,8 @@ impl Plant {
         let lf = self.load_factor(time_s);
         for level in 0..N_LEVELS {
             let b = self.vertebra_dof[level];
-            f_net[b] -= lf * self.params.loads_n[level] + extra_load_n[level];
+            f_net[b] -= lf * self.params.loads_n[level] + extra.force_n[level];
+            f_net[b + 2] += extra.moment_nmm[level];
         }
         for (m, muscle) in self.muscles.iter().enumerate() {
             let b = self.muscle_dof[m];
@@ -376,12 +377,21 @@ impl Plant {
         activations: &[f64; N_MUSCLES],
         time_s: f64,
     ) -> (Vec<f64>, DMatrix<f64>) {
+        self.static_residual_and_tangent_with(u, activations, time_s, &ExtraLoads::NONE)
+    }
+
+    /// As [`Plant::static_residual_and_tangent`], with perturbation loads in `f_ext` (they do not
+    /// depend on `u`, so the Jacobian is the same).
+    pub fn static_residual_and_tangent_with(
+        &self,
+        u: &[f64],
+        activations: &[f64; N_MUSCLES],
+        time_s: f64,
+        extra: &ExtraLoads,
+    ) -> (Vec<f64>, DMatrix<f64>) {
         let n = self.n_dofs();
         assert_eq!(u.len(), n, "u must have n_dofs entries");
-        let mut act = [0.0; N_MUSCLES];
-        for (a, &b) in act.iter_mut().zip(activations) {
-            *a = if b.is_nan() { 0.0 } else { b.clamp(0.0, 1.0) };
-        }
+        let act = clamped_for_statics(activations);
         let mut r = vec![0.0; n];
         let mut k = DMatrix::zeros(n, n);
         self.assemble(
@@ -389,7 +399,7 @@ impl Plant {
             None,
             &act,
             time_s,
-            &[0.0; N_LEVELS],
+            extra,
             &mut r,
             Some(TangentRequest {
                 sink: &mut k,
@@ -400,22 +410,19 @@ impl Plant {
         (r, -k)
     }
 
-    /// Static residual only (see [`Plant::static_residual_and_tangent`]), with extra loads.
+    /// Static residual only (see [`Plant::static_residual_and_tangent`]), with perturbation loads.
     pub fn static_residual(
         &self,
         u: &[f64],
         activations: &[f64; N_MUSCLES],
         time_s: f64,
-        extra_load_n: &[f64; N_LEVELS],
+        extra: &ExtraLoads,
     ) -> Vec<f64> {
         let n = self.n_dofs();
         assert_eq!(u.len(), n, "u must have n_dofs entries");
-        let mut act = [0.0; N_MUSCLES];
-        for (a, &b) in act.iter_mut().zip(activations) {
-            *a = if b.is_nan() { 0.0 } else { b.clamp(0.0, 1.0) };
-        }
+        let act = clamped_for_statics(activations);
         let mut r = vec![0.0; n];
-        self.assemble::<DMatrix<f64>>(u, None, &act, time_s, extra_load_n, &mut r, None);
+        self.assemble::<DMatrix<f64>>(u, None, &act, time_s, extra, &mut r, None);
         r
     }
 
@@ -442,4 +449,9 @@ impl Plant {
         let n = self.n_dofs();
         DMatrix::from_fn(n, n, |i, j| self.stiffness0.get(i, j))
     }
+}
+
+/// Activations clamped to [0, 1] for the static analyses, NaN counted as 0.
+fn clamped_for_statics(activations: &[f64; N_MUSCLES]) -> [f64; N_MUSCLES] {
+    activations.map(|a| if a.is_nan() { 0.0 } else { a.clamp(0.0, 1.0) })
 }

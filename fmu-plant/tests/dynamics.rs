@@ -316,6 +316,7 @@ fn one_long_call_equals_many_short_calls() {
     let inputs = PlantInputs {
         activation: [0.02, 0.0, 0.0, 0.01, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
         extra_load_n: [0.0; 5],
+        extra_moment_nmm: [0.0; 5],
     };
     let mut a = plant.initial_state();
     let mut b = plant.initial_state();
@@ -354,6 +355,7 @@ fn the_iteration_matrix_is_factorised_only_when_an_iteration_needs_it() {
     let inputs = PlantInputs {
         activation: [0.05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
         extra_load_n: [0.0; 5],
+        extra_moment_nmm: [0.0; 5],
     };
     let r = plant.advance(&mut state, &inputs, 1e-3).unwrap();
     assert!(r.newton_iterations > 0 && r.tangent_updates >= 1, "{r:?}");
@@ -430,6 +432,12 @@ fn bad_step_sizes_loads_and_states_are_rejected_without_panic() {
         plant.advance(&mut state, &bad, 1e-3),
         Err(PlantError::InvalidInput { name, .. }) if name.contains("L3")
     ));
+    let mut bad = inputs;
+    bad.extra_moment_nmm[0] = f64::INFINITY;
+    assert!(matches!(
+        plant.advance(&mut state, &bad, 1e-3),
+        Err(PlantError::InvalidInput { name, .. }) if name.contains("moment") && name.contains("L1")
+    ));
     let mut short = plant.initial_state();
     short.velocity.pop();
     assert!(matches!(
@@ -457,6 +465,7 @@ fn state_round_trips_through_json_and_resumes_bit_identically() {
     let inputs = PlantInputs {
         activation: [0.05, 0.0, 0.0, 0.02, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
         extra_load_n: [0.0; 5],
+        extra_moment_nmm: [0.0; 5],
     };
     let mut state = plant.initial_state();
     for _ in 0..100 {
@@ -534,4 +543,69 @@ fn newton_failure_halves_the_substep_and_then_fails_typed() {
         other => panic!("expected NewtonFailed, got {other:?}"),
     }
     assert_eq!(s, before);
+}
+
+/// 0.2 s of case 3 from rest with a fixed activation pattern and `moment_nmm` at the vertebrae.
+fn short_run(params: PlantParams, moment_nmm: [f64; 5]) -> fmu_plant::PlantState {
+    let plant = Plant::new(params).unwrap();
+    let inputs = PlantInputs {
+        activation: [0.02, 0.0, 0.0, 0.01, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        extra_load_n: [0.0; 5],
+        extra_moment_nmm: moment_nmm,
+    };
+    let mut state = plant.initial_state();
+    for _ in 0..200 {
+        plant.advance(&mut state, &inputs, 1e-3).unwrap();
+    }
+    state
+}
+
+#[test]
+fn the_stiffness_factor_scales_e_and_factor_one_changes_nothing() {
+    let base = PlantParams::case(3).unwrap();
+    let reference = short_run(base.clone(), [0.0; 5]);
+    // Factor 1 stated explicitly is the default, bit for bit (1 · x = x in IEEE arithmetic).
+    let one = PlantParams {
+        stiffness_factor: 1.0,
+        ..base.clone()
+    };
+    assert_eq!(short_run(one, [0.0; 5]), reference);
+    // Factor 1/2 is Young's modulus halved: the same as EI halved with I kept (E, EA and κGA all
+    // halve), bit for bit, since halving is exact.
+    let half_factor = PlantParams {
+        stiffness_factor: 0.5,
+        ..base.clone()
+    };
+    let half_ei = PlantParams {
+        ei_nmm2: 0.5 * base.ei_nmm2,
+        ..base.clone()
+    };
+    let softer = short_run(half_factor, [0.0; 5]);
+    assert_eq!(softer, short_run(half_ei, [0.0; 5]));
+    assert_ne!(softer.displacement, reference.displacement);
+    for f in [0.0, -1.0, f64::NAN] {
+        let bad = PlantParams {
+            stiffness_factor: f,
+            ..base.clone()
+        };
+        assert!(
+            matches!(Plant::new(bad), Err(PlantError::InvalidParameter { ref name, .. }) if name == "stiffness_factor"),
+            "factor {f} accepted"
+        );
+    }
+}
+
+#[test]
+fn a_zero_moment_changes_nothing_and_a_moment_turns_its_vertebra_its_way() {
+    let base = PlantParams::case(3).unwrap();
+    let reference = short_run(base.clone(), [0.0; 5]);
+    assert_eq!(short_run(base.clone(), [-0.0; 5]), reference);
+    // A couple at L1 of +500 N·mm (+ from +X toward +Z) must turn L1 further that way than the
+    // run without it: the moment's work is positive on the rotation it drives.
+    let plant = Plant::new(base.clone()).unwrap();
+    let theta = plant.vertebra_dofs(0)[2];
+    let pushed = short_run(base, [500.0, 0.0, 0.0, 0.0, 0.0]);
+    let turned = pushed.displacement[theta] - reference.displacement[theta];
+    eprintln!("L1 rotation changed by {turned:e} rad in 0.2 s under 500 N·mm");
+    assert!(turned > 0.0, "L1 turned {turned} rad against the moment");
 }

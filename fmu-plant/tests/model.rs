@@ -400,6 +400,7 @@ fn segment_loads_follow_the_convention() {
         let inputs = PlantInputs {
             activation: act,
             extra_load_n: [0.0; 5],
+            extra_moment_nmm: [0.0; 5],
         };
         let out = plant.outputs(&state, &inputs);
         // Everything above every segment: the load (-P, 0) and the muscle force at L1.

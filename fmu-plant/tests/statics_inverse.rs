@@ -7,7 +7,7 @@ use fmu_plant::muscle::{force_length, force_velocity};
 use fmu_plant::names::MUSCLE_NAMES;
 use fmu_plant::statics::follower_load::{self, FollowerLoadGeometry};
 use fmu_plant::statics::{self, StaticSolution};
-use fmu_plant::{Plant, PlantInputs, PlantParams};
+use fmu_plant::{ExtraLoads, Plant, PlantInputs, PlantParams};
 
 /// The static-inverse equilibrium residual must be at most 1e-8 N (the requirement, which the
 /// solver accepts); Newton aims at [`statics::RESIDUAL_TOLERANCE_N`] = 1e-9 N and reaches
@@ -157,6 +157,7 @@ fn the_dynamic_plant_rests_at_the_static_inverse_state() {
         let inputs = PlantInputs {
             activation: s.activation,
             extra_load_n: [0.0; 5],
+            extra_moment_nmm: [0.0; 5],
         };
         for _ in 0..100 {
             plant.advance(&mut state, &inputs, 1e-3).unwrap();
@@ -232,6 +233,17 @@ fn free_body_segment_loads(
     nodes: &[[f64; 2]; 5],
     force_n: &[f64; 10],
 ) -> [FreeBodyLoad; 5] {
+    free_body_segment_loads_with_moments(params, nodes, force_n, &[0.0; 5])
+}
+
+/// As [`free_body_segment_loads`], with a couple `moment_nmm[level]` (+ from +X toward +Z) applied
+/// at each vertebra: it adds to the bending moment of every cut below its level and to no force.
+fn free_body_segment_loads_with_moments(
+    params: &PlantParams,
+    nodes: &[[f64; 2]; 5],
+    force_n: &[f64; 10],
+    moment_nmm: &[f64; 5],
+) -> [FreeBodyLoad; 5] {
     std::array::from_fn(|segment| {
         let lower = if segment < 4 {
             nodes[segment + 1]
@@ -247,6 +259,8 @@ fn free_body_segment_loads(
                 forces.push([force_n[m] * e[0], force_n[m] * e[1]]);
             }
             let arm = sub(p, lower);
+            moment += moment_nmm[level];
+            moment_scale_nmm += moment_nmm[level].abs();
             for f in forces {
                 resultant = [resultant[0] + f[0], resultant[1] + f[1]];
                 moment += cross(arm, f);
@@ -445,5 +459,82 @@ fn offset_targets_are_held_in_equilibrium_and_balance_their_free_bodies() {
             change > 0.0,
             "case {case}: the offsets must change the loads"
         );
+    }
+}
+
+#[test]
+fn a_moment_at_l1_changes_the_static_inverse_as_the_free_body_says() {
+    // A couple M at L1 (load.L1.moment) must enter every cut below L1 as M and no force: the
+    // inverse with M is checked against the free body that includes M, with the same bounds as
+    // the free-body test above, and the free body without M must then be off by M in every
+    // segment moment (it would not be, had the plant ignored the moment or put it at another
+    // level). ±2 N·m keeps every activation inside [0, 1] in all five cases.
+    for case in 1..=5 {
+        let plant = Plant::new(PlantParams::case(case).unwrap()).unwrap();
+        let params = plant.params();
+        let unperturbed = statics::static_inverse(&plant).unwrap();
+        for m_nmm in [2000.0, -2000.0] {
+            let extra = ExtraLoads {
+                moment_nmm: [m_nmm, 0.0, 0.0, 0.0, 0.0],
+                ..ExtraLoads::NONE
+            };
+            let s = statics::static_inverse_with(&plant, &extra)
+                .unwrap_or_else(|e| panic!("case {case}, M = {m_nmm} N·mm: {e}"));
+            let (r, _) = plant.static_residual_and_tangent_with(
+                &s.displacement,
+                &s.activation,
+                s.time_s,
+                &extra,
+            );
+            assert!(
+                max_abs(&r) <= RESIDUAL_LIMIT_N,
+                "case {case}: residual {:e}",
+                max_abs(&r)
+            );
+            let nodes = deformed_vertebrae(&plant, &s);
+            let with = free_body_segment_loads_with_moments(
+                params,
+                &nodes,
+                &s.muscle_force_n,
+                &extra.moment_nmm,
+            );
+            let without = free_body_segment_loads(params, &nodes, &s.muscle_force_n);
+            let largest_arm_mm = params.node_x_mm[0].hypot(params.node_z_mm[0]);
+            for segment in 0..5 {
+                let out = s.outputs.segments[segment];
+                let nodes_above = (segment + 1) as f64;
+                let moment_bound =
+                    nodes_above * s.residual_n * (1.0 + 2f64.sqrt() * largest_arm_mm)
+                        + 1e-13 * with[segment].moment_scale_nmm;
+                let force_bound =
+                    2f64.sqrt() * nodes_above * s.residual_n + 1e-13 * with[segment].force_scale_n;
+                let reported = [out.compression_n, out.shear_n, out.moment_nmm];
+                for (i, bound) in [force_bound, force_bound, moment_bound].iter().enumerate() {
+                    assert!(
+                        (with[segment].load[i] - reported[i]).abs() <= *bound,
+                        "case {case}, M = {m_nmm} N·mm, segment {segment}, component {i}: \
+                         {} reported, {} from the free body",
+                        reported[i],
+                        with[segment].load[i]
+                    );
+                }
+                let off = out.moment_nmm - without[segment].load[2];
+                assert!(
+                    (off - m_nmm).abs() <= moment_bound,
+                    "case {case}, segment {segment}: the reported moment differs from the free \
+                     body without M by {off} N·mm, not by M = {m_nmm}"
+                );
+            }
+            // The couple is carried by the muscles, which run nearly along the column and so
+            // have short lever arms: L1's active force changes by 50 to 526 N (measured; where it
+            // changes least, the side of L1 or of a level below flipped).
+            let k = s.active_side[0];
+            let change = s.muscle_force_n[k] - unperturbed.muscle_force_n[k];
+            eprintln!("case {case}, M = {m_nmm} N·mm: L1 active force changes by {change:.3} N");
+            assert!(
+                change.abs() > 1.0,
+                "case {case}: L1 force changed by {change} N only"
+            );
+        }
     }
 }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SpinePlant" guid="{82a7d23e-69a5-5810-aa23-708150cec9fa}" description="2D corotational beam-column FE model of the lumbar spine (frontal plane, L1-S1) with ten Hill muscles and ramped gravity loads (Sharifzadeh-Kermani et al. 2020)" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SpinePlant" guid="{35a4e15b-a59e-529c-9527-082244e81fec}" description="2D corotational beam-column FE model of the lumbar spine (frontal plane, L1-S1) with ten Hill muscles and ramped gravity loads (Sharifzadeh-Kermani et al. 2020)" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SpinePlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -112,502 +112,520 @@
       <Real unit="mm4" min="1e-13" max="1000000000000000.0" start="125052.08333333333"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="beam.poisson_ratio" valueReference="12" description="Poisson ratio nu (&gt; -1, &lt;= 0.5; min is the number next above -1) for the shear modulus G = E / (2 (1 + nu)) (decided 0.3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="-0.9999999999999999" max="0.5" start="0.3"/>
+    <ScalarVariable name="beam.stiffness_factor" valueReference="12" description="Stiffness factor f (1 = the paper&apos;s column): E = f EI / I, so EI, EA and kappa GA are all multiplied by f (a reduced Young&apos;s modulus, the paper&apos;s Fig. 7 perturbation); fixed for a run" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1e-6" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="beam.shear_coefficient" valueReference="13" description="Timoshenko shear coefficient kappa (&gt; 0; decided 5/6)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.01" max="1.0" start="0.8333333333333334"/>
+    <ScalarVariable name="beam.poisson_ratio" valueReference="13" description="Poisson ratio nu (&gt; -1, &lt;= 0.5; min is the number next above -1) for the shear modulus G = E / (2 (1 + nu)) (decided 0.3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="-0.9999999999999999" max="0.5" start="0.3"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="beam.theory" valueReference="14" description="Local beam law: 0 = Timoshenko (shear-deformable), 1 = Euler-Bernoulli (shear-rigid)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
+    <ScalarVariable name="beam.shear_coefficient" valueReference="14" description="Timoshenko shear coefficient kappa (&gt; 0; decided 5/6)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.01" max="1.0" start="0.8333333333333334"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="beam.elements_per_segment" valueReference="15" description="Beam elements per vertebral segment (paper 1); intermediate nodes lie on the straight chord" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="64" start="1"/>
+    <ScalarVariable name="beam.theory" valueReference="15" description="Local beam law: 0 = Timoshenko (shear-deformable), 1 = Euler-Bernoulli (shear-rigid)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="geometry.L1.X" valueReference="16" description="Reference (stress-free) vertical position X of L1 (mm, Table 2); S1 is at (0, 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" min="-10000.0" max="10000.0" start="190.0"/>
+    <ScalarVariable name="beam.elements_per_segment" valueReference="16" description="Beam elements per vertebral segment (paper 1); intermediate nodes lie on the straight chord" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="64" start="1"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="geometry.L1.Z" valueReference="17" description="Reference (stress-free) lateral position Z of L1 (mm, + right; Table 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" min="-10000.0" max="10000.0" start="10.0"/>
+    <ScalarVariable name="geometry.L1.X" valueReference="17" description="Reference (stress-free) vertical position X of L1 (mm, Table 2); S1 is at (0, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="mm" min="-10000.0" max="10000.0" start="190.0"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="geometry.L2.X" valueReference="18" description="Reference (stress-free) vertical position X of L2 (mm, Table 2); S1 is at (0, 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" min="-10000.0" max="10000.0" start="150.0"/>
+    <ScalarVariable name="geometry.L1.Z" valueReference="18" description="Reference (stress-free) lateral position Z of L1 (mm, + right; Table 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="mm" min="-10000.0" max="10000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="geometry.L2.Z" valueReference="19" description="Reference (stress-free) lateral position Z of L2 (mm, + right; Table 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" min="-10000.0" max="10000.0" start="6.2"/>
+    <ScalarVariable name="geometry.L2.X" valueReference="19" description="Reference (stress-free) vertical position X of L2 (mm, Table 2); S1 is at (0, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="mm" min="-10000.0" max="10000.0" start="150.0"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="geometry.L3.X" valueReference="20" description="Reference (stress-free) vertical position X of L3 (mm, Table 2); S1 is at (0, 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" min="-10000.0" max="10000.0" start="105.0"/>
+    <ScalarVariable name="geometry.L2.Z" valueReference="20" description="Reference (stress-free) lateral position Z of L2 (mm, + right; Table 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="mm" min="-10000.0" max="10000.0" start="6.2"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="geometry.L3.Z" valueReference="21" description="Reference (stress-free) lateral position Z of L3 (mm, + right; Table 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" min="-10000.0" max="10000.0" start="3.0"/>
+    <ScalarVariable name="geometry.L3.X" valueReference="21" description="Reference (stress-free) vertical position X of L3 (mm, Table 2); S1 is at (0, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="mm" min="-10000.0" max="10000.0" start="105.0"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="geometry.L4.X" valueReference="22" description="Reference (stress-free) vertical position X of L4 (mm, Table 2); S1 is at (0, 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" min="-10000.0" max="10000.0" start="80.0"/>
+    <ScalarVariable name="geometry.L3.Z" valueReference="22" description="Reference (stress-free) lateral position Z of L3 (mm, + right; Table 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="mm" min="-10000.0" max="10000.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="geometry.L4.Z" valueReference="23" description="Reference (stress-free) lateral position Z of L4 (mm, + right; Table 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" min="-10000.0" max="10000.0" start="1.7"/>
+    <ScalarVariable name="geometry.L4.X" valueReference="23" description="Reference (stress-free) vertical position X of L4 (mm, Table 2); S1 is at (0, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="mm" min="-10000.0" max="10000.0" start="80.0"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="geometry.L5.X" valueReference="24" description="Reference (stress-free) vertical position X of L5 (mm, Table 2); S1 is at (0, 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" min="-10000.0" max="10000.0" start="38.0"/>
+    <ScalarVariable name="geometry.L4.Z" valueReference="24" description="Reference (stress-free) lateral position Z of L4 (mm, + right; Table 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="mm" min="-10000.0" max="10000.0" start="1.7"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="geometry.L5.Z" valueReference="25" description="Reference (stress-free) lateral position Z of L5 (mm, + right; Table 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" min="-10000.0" max="10000.0" start="0.4"/>
+    <ScalarVariable name="geometry.L5.X" valueReference="25" description="Reference (stress-free) vertical position X of L5 (mm, Table 2); S1 is at (0, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="mm" min="-10000.0" max="10000.0" start="38.0"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="mass.density" valueReference="26" description="Beam density lumped to the nodes (t/mm3 = 1e12 kg/m3; 1.1e-9 t/mm3 = 1100 kg/m3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="t/mm3" min="0.0" max="1e-7" start="1.1e-9"/>
+    <ScalarVariable name="geometry.L5.Z" valueReference="26" description="Reference (stress-free) lateral position Z of L5 (mm, + right; Table 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="mm" min="-10000.0" max="10000.0" start="0.4"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="mass.vertebra" valueReference="27" description="Lumped mass at each vertebra node L1..L5 (t = 1000 kg; 1e-3 t = 1 kg); with the carried mass it sets how fast the unstable open-loop column falls" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="t" min="0.0" max="1.0" start="0.05"/>
+    <ScalarVariable name="mass.density" valueReference="27" description="Beam density lumped to the nodes (t/mm3 = 1e12 kg/m3; 1.1e-9 t/mm3 = 1100 kg/m3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="t/mm3" min="0.0" max="1e-7" start="1.1e-9"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="mass.carried_from_loads" valueReference="28" description="Each vertebra node also carries the mass whose weight is its load, P / g (g = 9806.65 mm/s2): the upper-body mass the paper represents by forces only (case 1: 64.7 kg at L1)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="mass.vertebra" valueReference="28" description="Lumped mass at each vertebra node L1..L5 (t = 1000 kg; 1e-3 t = 1 kg); with the carried mass it sets how fast the unstable open-loop column falls" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="t" min="0.0" max="1.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="mass.vertebra_radius_of_gyration" valueReference="29" description="Radius of gyration of each vertebra mass about its node (mm), rotary inertia m r^2 (35/sqrt(6) for a 35 mm square block)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" min="0.0" max="10000.0" start="14.288690166235208"/>
+    <ScalarVariable name="mass.carried_from_loads" valueReference="29" description="Each vertebra node also carries the mass whose weight is its load, P / g (g = 9806.65 mm/s2): the upper-body mass the paper represents by forces only (case 1: 64.7 kg at L1)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="damping.rayleigh_alpha" valueReference="30" description="Mass-proportional Rayleigh damping alpha (1/s) in C = alpha M + beta K0, M with the carried mass (stands for the surrounding tissue&apos;s damping)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" max="1000000.0" start="50.0"/>
+    <ScalarVariable name="mass.vertebra_radius_of_gyration" valueReference="30" description="Radius of gyration of each vertebra mass about its node (mm), rotary inertia m r^2 (35/sqrt(6) for a 35 mm square block)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="mm" min="0.0" max="10000.0" start="14.288690166235208"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="damping.rayleigh_beta" valueReference="31" description="Stiffness-proportional Rayleigh damping beta (s), K0 the reference linear stiffness" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" max="1000.0" start="0.0"/>
+    <ScalarVariable name="damping.rayleigh_alpha" valueReference="31" description="Mass-proportional Rayleigh damping alpha (1/s) in C = alpha M + beta K0, M with the carried mass (stands for the surrounding tissue&apos;s damping)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" max="1000000.0" start="50.0"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="integrator.rho_infinity" valueReference="32" description="Spectral radius at infinity of the generalised-alpha integrator, in [0, 1] (1 = no numerical dissipation)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" max="1.0" start="0.8"/>
+    <ScalarVariable name="damping.rayleigh_beta" valueReference="32" description="Stiffness-proportional Rayleigh damping beta (s), K0 the reference linear stiffness" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="integrator.max_substep" valueReference="33" description="Largest internal sub-step (s, &gt; 0); a communication step is split evenly" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-9" max="1.0" start="0.001"/>
+    <ScalarVariable name="integrator.rho_infinity" valueReference="33" description="Spectral radius at infinity of the generalised-alpha integrator, in [0, 1] (1 = no numerical dissipation)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.8"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="integrator.min_substep" valueReference="34" description="Smallest sub-step of the halving on Newton failure (s, &gt; 0, &lt;= max_substep)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-12" max="1.0" start="1e-6"/>
+    <ScalarVariable name="integrator.max_substep" valueReference="34" description="Largest internal sub-step (s, &gt; 0); a communication step is split evenly" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-9" max="1.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="integrator.newton_tolerance" valueReference="35" description="Newton convergence bound on the infinity norm of the dynamic residual (N, N.mm on rotations; &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="1e-12" max="1000.0" start="1e-7"/>
+    <ScalarVariable name="integrator.min_substep" valueReference="35" description="Smallest sub-step of the halving on Newton failure (s, &gt; 0, &lt;= max_substep)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-12" max="1.0" start="1e-6"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="integrator.newton_increment_tolerance" valueReference="36" description="Second Newton criterion: a correction with infinity norm below this (mm, rad), from a residual within 100 x newton_tolerance, ends the iteration (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" min="1e-15" max="1.0" start="1e-8"/>
+    <ScalarVariable name="integrator.newton_tolerance" valueReference="36" description="Newton convergence bound on the infinity norm of the dynamic residual (N, N.mm on rotations; &gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="1e-12" max="1000.0" start="1e-7"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="integrator.max_newton_iterations" valueReference="37" description="Newton iterations per sub-step before it is halved" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="1000" start="30"/>
+    <ScalarVariable name="integrator.newton_increment_tolerance" valueReference="37" description="Second Newton criterion: a correction with infinity norm below this (mm, rad), from a residual within 100 x newton_tolerance, ends the iteration (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="mm" min="1e-15" max="1.0" start="1e-8"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="stability.lateral_deflection_bound" valueReference="38" description="Instability bound: a vertebra node&apos;s |Z - Z_ref| beyond it stops the simulation with fmi2Discard (mm, &gt; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" min="1e-6" max="10000.0" start="5.0"/>
+    <ScalarVariable name="integrator.max_newton_iterations" valueReference="38" description="Newton iterations per sub-step before it is halved" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="30"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="muscle.L1_left.activation" valueReference="39" description="Activation of muscle L1_left (1, in [0, 1]; values outside are clamped with a warning)" causality="input" variability="continuous">
-      <Real unit="1" min="0.0" max="1.0" start="0.0"/>
+    <ScalarVariable name="stability.lateral_deflection_bound" valueReference="39" description="Instability bound: a vertebra node&apos;s |Z - Z_ref| beyond it stops the simulation with fmi2Discard (mm, &gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="mm" min="1e-6" max="10000.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="muscle.L1_right.activation" valueReference="40" description="Activation of muscle L1_right (1, in [0, 1]; values outside are clamped with a warning)" causality="input" variability="continuous">
+    <ScalarVariable name="muscle.L1_left.activation" valueReference="40" description="Activation of muscle L1_left (1, in [0, 1]; values outside are clamped with a warning)" causality="input" variability="continuous">
       <Real unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="muscle.L2_left.activation" valueReference="41" description="Activation of muscle L2_left (1, in [0, 1]; values outside are clamped with a warning)" causality="input" variability="continuous">
+    <ScalarVariable name="muscle.L1_right.activation" valueReference="41" description="Activation of muscle L1_right (1, in [0, 1]; values outside are clamped with a warning)" causality="input" variability="continuous">
       <Real unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="muscle.L2_right.activation" valueReference="42" description="Activation of muscle L2_right (1, in [0, 1]; values outside are clamped with a warning)" causality="input" variability="continuous">
+    <ScalarVariable name="muscle.L2_left.activation" valueReference="42" description="Activation of muscle L2_left (1, in [0, 1]; values outside are clamped with a warning)" causality="input" variability="continuous">
       <Real unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="muscle.L3_left.activation" valueReference="43" description="Activation of muscle L3_left (1, in [0, 1]; values outside are clamped with a warning)" causality="input" variability="continuous">
+    <ScalarVariable name="muscle.L2_right.activation" valueReference="43" description="Activation of muscle L2_right (1, in [0, 1]; values outside are clamped with a warning)" causality="input" variability="continuous">
       <Real unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="muscle.L3_right.activation" valueReference="44" description="Activation of muscle L3_right (1, in [0, 1]; values outside are clamped with a warning)" causality="input" variability="continuous">
+    <ScalarVariable name="muscle.L3_left.activation" valueReference="44" description="Activation of muscle L3_left (1, in [0, 1]; values outside are clamped with a warning)" causality="input" variability="continuous">
       <Real unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="muscle.L4_left.activation" valueReference="45" description="Activation of muscle L4_left (1, in [0, 1]; values outside are clamped with a warning)" causality="input" variability="continuous">
+    <ScalarVariable name="muscle.L3_right.activation" valueReference="45" description="Activation of muscle L3_right (1, in [0, 1]; values outside are clamped with a warning)" causality="input" variability="continuous">
       <Real unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="muscle.L4_right.activation" valueReference="46" description="Activation of muscle L4_right (1, in [0, 1]; values outside are clamped with a warning)" causality="input" variability="continuous">
+    <ScalarVariable name="muscle.L4_left.activation" valueReference="46" description="Activation of muscle L4_left (1, in [0, 1]; values outside are clamped with a warning)" causality="input" variability="continuous">
       <Real unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="muscle.L5_left.activation" valueReference="47" description="Activation of muscle L5_left (1, in [0, 1]; values outside are clamped with a warning)" causality="input" variability="continuous">
+    <ScalarVariable name="muscle.L4_right.activation" valueReference="47" description="Activation of muscle L4_right (1, in [0, 1]; values outside are clamped with a warning)" causality="input" variability="continuous">
       <Real unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="muscle.L5_right.activation" valueReference="48" description="Activation of muscle L5_right (1, in [0, 1]; values outside are clamped with a warning)" causality="input" variability="continuous">
+    <ScalarVariable name="muscle.L5_left.activation" valueReference="48" description="Activation of muscle L5_left (1, in [0, 1]; values outside are clamped with a warning)" causality="input" variability="continuous">
       <Real unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="load.L1.extra" valueReference="49" description="Extra load at L1 (N, -X direction, added to the ramped gravity load; perturbations)" causality="input" variability="continuous">
-      <Real unit="N" min="-100000.0" max="100000.0" start="0.0"/>
+    <ScalarVariable name="muscle.L5_right.activation" valueReference="49" description="Activation of muscle L5_right (1, in [0, 1]; values outside are clamped with a warning)" causality="input" variability="continuous">
+      <Real unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="load.L2.extra" valueReference="50" description="Extra load at L2 (N, -X direction, added to the ramped gravity load; perturbations)" causality="input" variability="continuous">
+    <ScalarVariable name="load.L1.extra" valueReference="50" description="Extra load at L1 (N, -X direction, added to the ramped gravity load; perturbations)" causality="input" variability="continuous">
       <Real unit="N" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="load.L3.extra" valueReference="51" description="Extra load at L3 (N, -X direction, added to the ramped gravity load; perturbations)" causality="input" variability="continuous">
+    <ScalarVariable name="load.L2.extra" valueReference="51" description="Extra load at L2 (N, -X direction, added to the ramped gravity load; perturbations)" causality="input" variability="continuous">
       <Real unit="N" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="load.L4.extra" valueReference="52" description="Extra load at L4 (N, -X direction, added to the ramped gravity load; perturbations)" causality="input" variability="continuous">
+    <ScalarVariable name="load.L3.extra" valueReference="52" description="Extra load at L3 (N, -X direction, added to the ramped gravity load; perturbations)" causality="input" variability="continuous">
       <Real unit="N" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="load.L5.extra" valueReference="53" description="Extra load at L5 (N, -X direction, added to the ramped gravity load; perturbations)" causality="input" variability="continuous">
+    <ScalarVariable name="load.L4.extra" valueReference="53" description="Extra load at L4 (N, -X direction, added to the ramped gravity load; perturbations)" causality="input" variability="continuous">
       <Real unit="N" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="node.L1.x" valueReference="54" description="Vertical position X of L1 (mm)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm"/>
+    <ScalarVariable name="load.L5.extra" valueReference="54" description="Extra load at L5 (N, -X direction, added to the ramped gravity load; perturbations)" causality="input" variability="continuous">
+      <Real unit="N" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="node.L1.z" valueReference="55" description="Lateral position Z of L1 (mm, + right)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm"/>
+    <ScalarVariable name="load.L1.moment" valueReference="55" description="External moment at L1 (N.mm, + from +X toward +Z, the sense of theta; perturbations)" causality="input" variability="continuous">
+      <Real unit="N.mm" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="node.L1.theta" valueReference="56" description="Rotation of L1 (rad, + from +X toward +Z)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="load.L2.moment" valueReference="56" description="External moment at L2 (N.mm, + from +X toward +Z, the sense of theta; perturbations)" causality="input" variability="continuous">
+      <Real unit="N.mm" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="node.L1.x_dot" valueReference="57" description="Vertical velocity of L1 (mm/s)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm/s"/>
+    <ScalarVariable name="load.L3.moment" valueReference="57" description="External moment at L3 (N.mm, + from +X toward +Z, the sense of theta; perturbations)" causality="input" variability="continuous">
+      <Real unit="N.mm" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="node.L1.z_dot" valueReference="58" description="Lateral velocity of L1 (mm/s)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm/s"/>
+    <ScalarVariable name="load.L4.moment" valueReference="58" description="External moment at L4 (N.mm, + from +X toward +Z, the sense of theta; perturbations)" causality="input" variability="continuous">
+      <Real unit="N.mm" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="node.L1.theta_dot" valueReference="59" description="Angular velocity of L1 (rad/s)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="load.L5.moment" valueReference="59" description="External moment at L5 (N.mm, + from +X toward +Z, the sense of theta; perturbations)" causality="input" variability="continuous">
+      <Real unit="N.mm" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="node.L2.x" valueReference="60" description="Vertical position X of L2 (mm)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L1.x" valueReference="60" description="Vertical position X of L1 (mm)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="node.L2.z" valueReference="61" description="Lateral position Z of L2 (mm, + right)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L1.z" valueReference="61" description="Lateral position Z of L1 (mm, + right)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="node.L2.theta" valueReference="62" description="Rotation of L2 (rad, + from +X toward +Z)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L1.theta" valueReference="62" description="Rotation of L1 (rad, + from +X toward +Z)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="node.L2.x_dot" valueReference="63" description="Vertical velocity of L2 (mm/s)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L1.x_dot" valueReference="63" description="Vertical velocity of L1 (mm/s)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm/s"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="node.L2.z_dot" valueReference="64" description="Lateral velocity of L2 (mm/s)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L1.z_dot" valueReference="64" description="Lateral velocity of L1 (mm/s)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm/s"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="node.L2.theta_dot" valueReference="65" description="Angular velocity of L2 (rad/s)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L1.theta_dot" valueReference="65" description="Angular velocity of L1 (rad/s)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="node.L3.x" valueReference="66" description="Vertical position X of L3 (mm)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L2.x" valueReference="66" description="Vertical position X of L2 (mm)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="node.L3.z" valueReference="67" description="Lateral position Z of L3 (mm, + right)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L2.z" valueReference="67" description="Lateral position Z of L2 (mm, + right)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="node.L3.theta" valueReference="68" description="Rotation of L3 (rad, + from +X toward +Z)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L2.theta" valueReference="68" description="Rotation of L2 (rad, + from +X toward +Z)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="node.L3.x_dot" valueReference="69" description="Vertical velocity of L3 (mm/s)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L2.x_dot" valueReference="69" description="Vertical velocity of L2 (mm/s)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm/s"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="node.L3.z_dot" valueReference="70" description="Lateral velocity of L3 (mm/s)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L2.z_dot" valueReference="70" description="Lateral velocity of L2 (mm/s)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm/s"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="node.L3.theta_dot" valueReference="71" description="Angular velocity of L3 (rad/s)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L2.theta_dot" valueReference="71" description="Angular velocity of L2 (rad/s)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="node.L4.x" valueReference="72" description="Vertical position X of L4 (mm)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L3.x" valueReference="72" description="Vertical position X of L3 (mm)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="node.L4.z" valueReference="73" description="Lateral position Z of L4 (mm, + right)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L3.z" valueReference="73" description="Lateral position Z of L3 (mm, + right)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="node.L4.theta" valueReference="74" description="Rotation of L4 (rad, + from +X toward +Z)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L3.theta" valueReference="74" description="Rotation of L3 (rad, + from +X toward +Z)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="node.L4.x_dot" valueReference="75" description="Vertical velocity of L4 (mm/s)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L3.x_dot" valueReference="75" description="Vertical velocity of L3 (mm/s)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm/s"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="node.L4.z_dot" valueReference="76" description="Lateral velocity of L4 (mm/s)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L3.z_dot" valueReference="76" description="Lateral velocity of L3 (mm/s)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm/s"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="node.L4.theta_dot" valueReference="77" description="Angular velocity of L4 (rad/s)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L3.theta_dot" valueReference="77" description="Angular velocity of L3 (rad/s)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="node.L5.x" valueReference="78" description="Vertical position X of L5 (mm)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L4.x" valueReference="78" description="Vertical position X of L4 (mm)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="node.L5.z" valueReference="79" description="Lateral position Z of L5 (mm, + right)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L4.z" valueReference="79" description="Lateral position Z of L4 (mm, + right)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="node.L5.theta" valueReference="80" description="Rotation of L5 (rad, + from +X toward +Z)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L4.theta" valueReference="80" description="Rotation of L4 (rad, + from +X toward +Z)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="node.L5.x_dot" valueReference="81" description="Vertical velocity of L5 (mm/s)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L4.x_dot" valueReference="81" description="Vertical velocity of L4 (mm/s)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm/s"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="node.L5.z_dot" valueReference="82" description="Lateral velocity of L5 (mm/s)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L4.z_dot" valueReference="82" description="Lateral velocity of L4 (mm/s)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm/s"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="node.L5.theta_dot" valueReference="83" description="Angular velocity of L5 (rad/s)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L4.theta_dot" valueReference="83" description="Angular velocity of L4 (rad/s)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="muscle.L1_left.force" valueReference="84" description="Tension of muscle L1_left (N, &gt;= 0; Eq. 1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="node.L5.x" valueReference="84" description="Vertical position X of L5 (mm)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="muscle.L1_left.length" valueReference="85" description="Length of muscle L1_left from origin to insertion node (mm)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L5.z" valueReference="85" description="Lateral position Z of L5 (mm, + right)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="muscle.L1_left.velocity" valueReference="86" description="Lengthening velocity of muscle L1_left (mm/s, &gt; 0 lengthening)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm/s"/>
+    <ScalarVariable name="node.L5.theta" valueReference="86" description="Rotation of L5 (rad, + from +X toward +Z)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="muscle.L1_right.force" valueReference="87" description="Tension of muscle L1_right (N, &gt;= 0; Eq. 1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- index 89 -->
-    <ScalarVariable name="muscle.L1_right.length" valueReference="88" description="Length of muscle L1_right from origin to insertion node (mm)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm"/>
-    </ScalarVariable>
-    <!-- index 90 -->
-    <ScalarVariable name="muscle.L1_right.velocity" valueReference="89" description="Lengthening velocity of muscle L1_right (mm/s, &gt; 0 lengthening)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="node.L5.x_dot" valueReference="87" description="Vertical velocity of L5 (mm/s)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm/s"/>
     </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="node.L5.z_dot" valueReference="88" description="Lateral velocity of L5 (mm/s)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm/s"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="node.L5.theta_dot" valueReference="89" description="Angular velocity of L5 (rad/s)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="muscle.L2_left.force" valueReference="90" description="Tension of muscle L2_left (N, &gt;= 0; Eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L1_left.force" valueReference="90" description="Tension of muscle L1_left (N, &gt;= 0; Eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="muscle.L2_left.length" valueReference="91" description="Length of muscle L2_left from origin to insertion node (mm)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L1_left.length" valueReference="91" description="Length of muscle L1_left from origin to insertion node (mm)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="muscle.L2_left.velocity" valueReference="92" description="Lengthening velocity of muscle L2_left (mm/s, &gt; 0 lengthening)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L1_left.velocity" valueReference="92" description="Lengthening velocity of muscle L1_left (mm/s, &gt; 0 lengthening)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm/s"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="muscle.L2_right.force" valueReference="93" description="Tension of muscle L2_right (N, &gt;= 0; Eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L1_right.force" valueReference="93" description="Tension of muscle L1_right (N, &gt;= 0; Eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="muscle.L2_right.length" valueReference="94" description="Length of muscle L2_right from origin to insertion node (mm)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L1_right.length" valueReference="94" description="Length of muscle L1_right from origin to insertion node (mm)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="muscle.L2_right.velocity" valueReference="95" description="Lengthening velocity of muscle L2_right (mm/s, &gt; 0 lengthening)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L1_right.velocity" valueReference="95" description="Lengthening velocity of muscle L1_right (mm/s, &gt; 0 lengthening)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm/s"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="muscle.L3_left.force" valueReference="96" description="Tension of muscle L3_left (N, &gt;= 0; Eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L2_left.force" valueReference="96" description="Tension of muscle L2_left (N, &gt;= 0; Eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="muscle.L3_left.length" valueReference="97" description="Length of muscle L3_left from origin to insertion node (mm)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L2_left.length" valueReference="97" description="Length of muscle L2_left from origin to insertion node (mm)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="muscle.L3_left.velocity" valueReference="98" description="Lengthening velocity of muscle L3_left (mm/s, &gt; 0 lengthening)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L2_left.velocity" valueReference="98" description="Lengthening velocity of muscle L2_left (mm/s, &gt; 0 lengthening)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm/s"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="muscle.L3_right.force" valueReference="99" description="Tension of muscle L3_right (N, &gt;= 0; Eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L2_right.force" valueReference="99" description="Tension of muscle L2_right (N, &gt;= 0; Eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="muscle.L3_right.length" valueReference="100" description="Length of muscle L3_right from origin to insertion node (mm)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L2_right.length" valueReference="100" description="Length of muscle L2_right from origin to insertion node (mm)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="muscle.L3_right.velocity" valueReference="101" description="Lengthening velocity of muscle L3_right (mm/s, &gt; 0 lengthening)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L2_right.velocity" valueReference="101" description="Lengthening velocity of muscle L2_right (mm/s, &gt; 0 lengthening)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm/s"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="muscle.L4_left.force" valueReference="102" description="Tension of muscle L4_left (N, &gt;= 0; Eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L3_left.force" valueReference="102" description="Tension of muscle L3_left (N, &gt;= 0; Eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="muscle.L4_left.length" valueReference="103" description="Length of muscle L4_left from origin to insertion node (mm)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L3_left.length" valueReference="103" description="Length of muscle L3_left from origin to insertion node (mm)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="muscle.L4_left.velocity" valueReference="104" description="Lengthening velocity of muscle L4_left (mm/s, &gt; 0 lengthening)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L3_left.velocity" valueReference="104" description="Lengthening velocity of muscle L3_left (mm/s, &gt; 0 lengthening)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm/s"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="muscle.L4_right.force" valueReference="105" description="Tension of muscle L4_right (N, &gt;= 0; Eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L3_right.force" valueReference="105" description="Tension of muscle L3_right (N, &gt;= 0; Eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="muscle.L4_right.length" valueReference="106" description="Length of muscle L4_right from origin to insertion node (mm)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L3_right.length" valueReference="106" description="Length of muscle L3_right from origin to insertion node (mm)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="muscle.L4_right.velocity" valueReference="107" description="Lengthening velocity of muscle L4_right (mm/s, &gt; 0 lengthening)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L3_right.velocity" valueReference="107" description="Lengthening velocity of muscle L3_right (mm/s, &gt; 0 lengthening)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm/s"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="muscle.L5_left.force" valueReference="108" description="Tension of muscle L5_left (N, &gt;= 0; Eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L4_left.force" valueReference="108" description="Tension of muscle L4_left (N, &gt;= 0; Eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="muscle.L5_left.length" valueReference="109" description="Length of muscle L5_left from origin to insertion node (mm)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L4_left.length" valueReference="109" description="Length of muscle L4_left from origin to insertion node (mm)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="muscle.L5_left.velocity" valueReference="110" description="Lengthening velocity of muscle L5_left (mm/s, &gt; 0 lengthening)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L4_left.velocity" valueReference="110" description="Lengthening velocity of muscle L4_left (mm/s, &gt; 0 lengthening)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm/s"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="muscle.L5_right.force" valueReference="111" description="Tension of muscle L5_right (N, &gt;= 0; Eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L4_right.force" valueReference="111" description="Tension of muscle L4_right (N, &gt;= 0; Eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="muscle.L5_right.length" valueReference="112" description="Length of muscle L5_right from origin to insertion node (mm)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L4_right.length" valueReference="112" description="Length of muscle L4_right from origin to insertion node (mm)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="muscle.L5_right.velocity" valueReference="113" description="Lengthening velocity of muscle L5_right (mm/s, &gt; 0 lengthening)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L4_right.velocity" valueReference="113" description="Lengthening velocity of muscle L4_right (mm/s, &gt; 0 lengthening)" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm/s"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="segment.L1_L2.compression" valueReference="114" description="Compression at the lower end of segment L1-L2, along its deformed chord (N, + compressive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L5_left.force" valueReference="114" description="Tension of muscle L5_left (N, &gt;= 0; Eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="segment.L1_L2.shear" valueReference="115" description="Shear at the lower end of segment L1-L2, normal to its chord (N, + toward +Z)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="muscle.L5_left.length" valueReference="115" description="Length of muscle L5_left from origin to insertion node (mm)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="segment.L1_L2.moment" valueReference="116" description="Bending moment at the lower end of segment L1-L2 (N.mm, + from +X toward +Z)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.mm"/>
+    <ScalarVariable name="muscle.L5_left.velocity" valueReference="116" description="Lengthening velocity of muscle L5_left (mm/s, &gt; 0 lengthening)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm/s"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="segment.L1_L2.follower_angle" valueReference="117" description="Follower-load angle atan(|shear| / compression) of segment L1-L2 (deg)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="deg"/>
+    <ScalarVariable name="muscle.L5_right.force" valueReference="117" description="Tension of muscle L5_right (N, &gt;= 0; Eq. 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="segment.L2_L3.compression" valueReference="118" description="Compression at the lower end of segment L2-L3, along its deformed chord (N, + compressive)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="muscle.L5_right.length" valueReference="118" description="Length of muscle L5_right from origin to insertion node (mm)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="segment.L2_L3.shear" valueReference="119" description="Shear at the lower end of segment L2-L3, normal to its chord (N, + toward +Z)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="muscle.L5_right.velocity" valueReference="119" description="Lengthening velocity of muscle L5_right (mm/s, &gt; 0 lengthening)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm/s"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="segment.L2_L3.moment" valueReference="120" description="Bending moment at the lower end of segment L2-L3 (N.mm, + from +X toward +Z)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.mm"/>
+    <ScalarVariable name="segment.L1_L2.compression" valueReference="120" description="Compression at the lower end of segment L1-L2, along its deformed chord (N, + compressive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="segment.L2_L3.follower_angle" valueReference="121" description="Follower-load angle atan(|shear| / compression) of segment L2-L3 (deg)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="deg"/>
+    <ScalarVariable name="segment.L1_L2.shear" valueReference="121" description="Shear at the lower end of segment L1-L2, normal to its chord (N, + toward +Z)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="segment.L3_L4.compression" valueReference="122" description="Compression at the lower end of segment L3-L4, along its deformed chord (N, + compressive)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="segment.L1_L2.moment" valueReference="122" description="Bending moment at the lower end of segment L1-L2 (N.mm, + from +X toward +Z)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.mm"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="segment.L3_L4.shear" valueReference="123" description="Shear at the lower end of segment L3-L4, normal to its chord (N, + toward +Z)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="segment.L1_L2.follower_angle" valueReference="123" description="Follower-load angle atan(|shear| / compression) of segment L1-L2 (deg)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="deg"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="segment.L3_L4.moment" valueReference="124" description="Bending moment at the lower end of segment L3-L4 (N.mm, + from +X toward +Z)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.mm"/>
+    <ScalarVariable name="segment.L2_L3.compression" valueReference="124" description="Compression at the lower end of segment L2-L3, along its deformed chord (N, + compressive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="segment.L3_L4.follower_angle" valueReference="125" description="Follower-load angle atan(|shear| / compression) of segment L3-L4 (deg)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="deg"/>
+    <ScalarVariable name="segment.L2_L3.shear" valueReference="125" description="Shear at the lower end of segment L2-L3, normal to its chord (N, + toward +Z)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="segment.L4_L5.compression" valueReference="126" description="Compression at the lower end of segment L4-L5, along its deformed chord (N, + compressive)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="segment.L2_L3.moment" valueReference="126" description="Bending moment at the lower end of segment L2-L3 (N.mm, + from +X toward +Z)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.mm"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="segment.L4_L5.shear" valueReference="127" description="Shear at the lower end of segment L4-L5, normal to its chord (N, + toward +Z)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- index 129 -->
-    <ScalarVariable name="segment.L4_L5.moment" valueReference="128" description="Bending moment at the lower end of segment L4-L5 (N.mm, + from +X toward +Z)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.mm"/>
-    </ScalarVariable>
-    <!-- index 130 -->
-    <ScalarVariable name="segment.L4_L5.follower_angle" valueReference="129" description="Follower-load angle atan(|shear| / compression) of segment L4-L5 (deg)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="segment.L2_L3.follower_angle" valueReference="127" description="Follower-load angle atan(|shear| / compression) of segment L2-L3 (deg)" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="segment.L3_L4.compression" valueReference="128" description="Compression at the lower end of segment L3-L4, along its deformed chord (N, + compressive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="segment.L3_L4.shear" valueReference="129" description="Shear at the lower end of segment L3-L4, normal to its chord (N, + toward +Z)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="segment.L5_S1.compression" valueReference="130" description="Compression at the lower end of segment L5-S1, along its deformed chord (N, + compressive)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- index 132 -->
-    <ScalarVariable name="segment.L5_S1.shear" valueReference="131" description="Shear at the lower end of segment L5-S1, normal to its chord (N, + toward +Z)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- index 133 -->
-    <ScalarVariable name="segment.L5_S1.moment" valueReference="132" description="Bending moment at the lower end of segment L5-S1 (N.mm, + from +X toward +Z)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="segment.L3_L4.moment" valueReference="130" description="Bending moment at the lower end of segment L3-L4 (N.mm, + from +X toward +Z)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.mm"/>
     </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="segment.L3_L4.follower_angle" valueReference="131" description="Follower-load angle atan(|shear| / compression) of segment L3-L4 (deg)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="deg"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="segment.L4_L5.compression" valueReference="132" description="Compression at the lower end of segment L4-L5, along its deformed chord (N, + compressive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="segment.L5_S1.follower_angle" valueReference="133" description="Follower-load angle atan(|shear| / compression) of segment L5-S1 (deg)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="segment.L4_L5.shear" valueReference="133" description="Shear at the lower end of segment L4-L5, normal to its chord (N, + toward +Z)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="segment.L4_L5.moment" valueReference="134" description="Bending moment at the lower end of segment L4-L5 (N.mm, + from +X toward +Z)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.mm"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="segment.L4_L5.follower_angle" valueReference="135" description="Follower-load angle atan(|shear| / compression) of segment L4-L5 (deg)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="deg"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="segment.L5_S1.compression" valueReference="136" description="Compression at the lower end of segment L5-S1, along its deformed chord (N, + compressive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="segment.L5_S1.shear" valueReference="137" description="Shear at the lower end of segment L5-S1, normal to its chord (N, + toward +Z)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="segment.L5_S1.moment" valueReference="138" description="Bending moment at the lower end of segment L5-S1 (N.mm, + from +X toward +Z)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.mm"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="segment.L5_S1.follower_angle" valueReference="139" description="Follower-load angle atan(|shear| / compression) of segment L5-S1 (deg)" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
       <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
@@ -682,14 +700,14 @@
       <Unknown index="132"/>
       <Unknown index="133"/>
       <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
       <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
@@ -764,6 +782,12 @@
       <Unknown index="132"/>
       <Unknown index="133"/>
       <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

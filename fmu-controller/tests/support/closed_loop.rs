@@ -132,6 +132,7 @@ pub fn run_disturbed(
     let mut inputs = PlantInputs {
         activation: [0.0; 10],
         extra_load_n: [0.0; 5],
+        extra_moment_nmm: [0.0; 5],
     };
     let steps = (t_end_s / h_s).round() as usize;
     let max_error = |m: &Measurement| {

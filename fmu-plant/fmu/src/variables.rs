@@ -137,6 +137,15 @@ fn parameters() -> Vec<V> {
         |p| p.second_moment_mm4
     ));
     v.push(param!(
+        "beam.stiffness_factor",
+        "Stiffness factor f (1 = the paper's column): E = f EI / I, so EI, EA and kappa GA are all \
+         multiplied by f (a reduced Young's modulus, the paper's Fig. 7 perturbation); fixed for a run",
+        units::ONE,
+        Some(STIFFNESS_FACTOR_RANGE.0),
+        Some(STIFFNESS_FACTOR_RANGE.1),
+        |p| p.stiffness_factor
+    ));
+    v.push(param!(
         "beam.poisson_ratio",
         "Poisson ratio nu (> -1, <= 0.5; min is the number next above -1) for the shear modulus G = E / (2 (1 + nu)) (decided 0.3)",
         units::ONE,
@@ -351,6 +360,26 @@ fn inputs() -> Vec<V> {
             },
         )
         .range(Some(-MAX_LOAD_N), Some(MAX_LOAD_N)));
+    }
+    for (i, node) in NODE_NAMES.iter().enumerate() {
+        v.push(V::real_input(
+            format!("load.{node}.moment"),
+            format!("External moment at {node} (N.mm, + from +X toward +Z, the sense of theta; perturbations)"),
+            units::N_MM,
+            move |m: &SpinePlant| m.inputs.extra_moment_nmm[i],
+            move |m: &mut SpinePlant, moment| {
+                if !(-MAX_MOMENT_NMM..=MAX_MOMENT_NMM).contains(&moment) {
+                    return Err(format!(
+                        "{moment:e} N.mm is outside its range [{:e}, {MAX_MOMENT_NMM:e}] N.mm",
+                        -MAX_MOMENT_NMM
+                    ));
+                }
+                m.inputs.extra_moment_nmm[i] = moment;
+                m.input_changed();
+                Ok(())
+            },
+        )
+        .range(Some(-MAX_MOMENT_NMM), Some(MAX_MOMENT_NMM)));
     }
     v
 }

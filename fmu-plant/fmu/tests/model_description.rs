@@ -31,6 +31,8 @@ fn description_has_the_architecture_names_and_rules() {
         "segment.L1_L2.compression",
         "segment.L5_S1.follower_angle",
         "load.L3.extra",
+        "load.L1.moment",
+        "beam.stiffness_factor",
         "load.L1.P",
         "load.ramp_time",
         "muscle.origin_distance",
@@ -39,9 +41,10 @@ fn description_has_the_architecture_names_and_rules() {
     ] {
         assert!(d.value_reference(name).is_some(), "missing variable {name}");
     }
-    // 10 activations + 5 extra loads are the inputs; every output is listed in ModelStructure.
+    // 10 activations + 5 extra loads + 5 moments are the inputs; every output is listed in
+    // ModelStructure.
     let inputs = xml.matches("causality=\"input\"").count();
-    assert_eq!(inputs, 15);
+    assert_eq!(inputs, 20);
     let outputs = xml.matches("causality=\"output\"").count();
     assert_eq!(outputs, 5 * 6 + 10 * 3 + 5 * 4);
     let outputs_section = xml

@@ -25,7 +25,7 @@
 use nalgebra::{DMatrix, DVector};
 
 use super::StaticsError;
-use crate::{Plant, PlantError};
+use crate::{ExtraLoads, Plant, PlantError};
 
 /// Newton stops when the largest residual component is at most this (N, or N·mm for rotational
 /// dofs). Ten times below the 1e-8 N the static inverse must reach; forces here are O(1e3) N and
@@ -98,8 +98,9 @@ fn force_stage_system(
     force: &[f64; 5],
     sides: &[usize; 5],
     time_s: f64,
+    extra: &ExtraLoads,
 ) -> (DVector<f64>, DMatrix<f64>) {
-    let (r, dr) = plant.static_residual_and_tangent(u, &[0.0; 10], time_s);
+    let (r, dr) = plant.static_residual_and_tangent_with(u, &[0.0; 10], time_s, extra);
     let mut r = DVector::from_vec(r);
     let mut dr = dr;
     let nf = layout.free.len();
@@ -136,11 +137,12 @@ fn force_newton(
     start_force: &[f64; 5],
     sides: &[usize; 5],
     time_s: f64,
+    extra: &ExtraLoads,
 ) -> Result<ForceSolution, f64> {
     let mut u = start_u.to_vec();
     let mut force = *start_force;
     let nf = layout.free.len();
-    let (mut r, mut jac) = force_stage_system(plant, layout, &u, &force, sides, time_s);
+    let (mut r, mut jac) = force_stage_system(plant, layout, &u, &force, sides, time_s, extra);
     let mut res = max_abs(&r);
     for it in 0..MAX_NEWTON_ITERATIONS {
         if res <= RESIDUAL_TOLERANCE_N {
@@ -166,7 +168,7 @@ fn force_newton(
             }
             let force_try: [f64; 5] = std::array::from_fn(|k| force[k] + scale * step[nf + k]);
             let (r_try, jac_try) =
-                force_stage_system(plant, layout, &u_try, &force_try, sides, time_s);
+                force_stage_system(plant, layout, &u_try, &force_try, sides, time_s, extra);
             let res_try = max_abs(&r_try);
             if res_try.is_finite() && (res_try < res || scale < 1e-3 || res_try < 1e-6) {
                 u = u_try;
@@ -198,8 +200,9 @@ pub(crate) fn solve_forces(
     start_force: &[f64; 5],
     sides: &[usize; 5],
     time_s: f64,
+    extra: &ExtraLoads,
 ) -> Result<ForceSolution, StaticsError> {
-    force_newton(plant, layout, start_u, start_force, sides, time_s).map_err(|residual_n| {
+    force_newton(plant, layout, start_u, start_force, sides, time_s, extra).map_err(|residual_n| {
         StaticsError::NoConvergence {
             stage: "static inverse (force stage)".into(),
             iterations: MAX_NEWTON_ITERATIONS,
@@ -217,6 +220,7 @@ pub(crate) fn solve_with_side_choice(
     start_sides: &[usize; 5],
     held_uz_mm: &[f64; 5],
     time_s: f64,
+    extra: &ExtraLoads,
 ) -> Result<([usize; 5], ForceSolution, usize), StaticsError> {
     let mut sides = *start_sides;
     let mut force = start_force.map(f64::abs);
@@ -228,7 +232,7 @@ pub(crate) fn solve_with_side_choice(
     let mut iterations = 0;
     for round in 0..MAX_SIDE_ROUNDS {
         seen.push(sides);
-        let sol = solve_forces(plant, layout, &u, &force, &sides, time_s)?;
+        let sol = solve_forces(plant, layout, &u, &force, &sides, time_s, extra)?;
         iterations += sol.newton_iterations;
         let negative: Vec<usize> = (0..5).filter(|&k| sol.active_force_n[k] < 0.0).collect();
         if negative.is_empty() {
@@ -264,13 +268,14 @@ pub(crate) fn polish_activations(
     activation0: &[f64; 10],
     sides: &[usize; 5],
     time_s: f64,
+    extra: &ExtraLoads,
 ) -> Result<(Vec<f64>, [f64; 10], f64, usize), PlantError> {
     let mut u = u0.to_vec();
     let mut act = *activation0;
     let nf = layout.free.len();
     let mut res = f64::INFINITY;
     for it in 0..MAX_NEWTON_ITERATIONS {
-        let (r, dr) = plant.static_residual_and_tangent(&u, &act, time_s);
+        let (r, dr) = plant.static_residual_and_tangent_with(&u, &act, time_s, extra);
         let r = DVector::from_vec(r);
         res = max_abs(&r);
         if res <= RESIDUAL_TOLERANCE_N {
@@ -287,7 +292,7 @@ pub(crate) fn polish_activations(
             let delta = if act[m] <= 0.5 { 0.25 } else { -0.25 };
             let mut shifted = act;
             shifted[m] += delta;
-            let (r2, _) = plant.static_residual_and_tangent(&u, &shifted, time_s);
+            let (r2, _) = plant.static_residual_and_tangent_with(&u, &shifted, time_s, extra);
             for i in 0..layout.n_dofs {
                 jac[(i, nf + k)] = (r2[i] - r[i]) / delta;
             }

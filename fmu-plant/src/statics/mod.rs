@@ -32,7 +32,8 @@ pub const ACCEPTED_RESIDUAL_N: f64 = 1e-8;
 
 use crate::names::MUSCLE_NAMES;
 use crate::{
-    MuscleOutput, Plant, PlantError, PlantInputs, PlantOutputs, PlantParams, SegmentOutput,
+    ExtraLoads, MuscleOutput, Plant, PlantError, PlantInputs, PlantOutputs, PlantParams,
+    SegmentOutput,
 };
 use follower_load::{FollowerLoadFailure, FollowerLoadGeometry};
 use inverse::Layout;
@@ -137,11 +138,11 @@ pub const SACRUM_MM: [f64; 2] = [0.0, 0.0];
 fn muscle_force_law(plant: &Plant, state: &crate::PlantState) -> ([f64; 10], [f64; 10]) {
     let zero = PlantInputs {
         activation: [0.0; 10],
-        extra_load_n: [0.0; 5],
+        ..PlantInputs::default()
     };
     let one = PlantInputs {
         activation: [1.0; 10],
-        extra_load_n: [0.0; 5],
+        ..PlantInputs::default()
     };
     let f0 = plant
         .outputs(state, &zero)
@@ -196,6 +197,25 @@ pub fn static_inverse_holding(
     plant: &Plant,
     target_z_mm: &[f64; 5],
 ) -> Result<StaticSolution, StaticsError> {
+    static_inverse_holding_with(plant, target_z_mm, &ExtraLoads::NONE)
+}
+
+/// The static inverse with perturbation loads held beside the gravity loads, at the reference Z:
+/// the activations that hold the stress-free shape against both (see [`static_inverse`]).
+pub fn static_inverse_with(
+    plant: &Plant,
+    extra: &ExtraLoads,
+) -> Result<StaticSolution, StaticsError> {
+    let reference: [f64; 5] = std::array::from_fn(|k| plant.reference_position_mm(k)[1]);
+    static_inverse_holding_with(plant, &reference, extra)
+}
+
+/// [`static_inverse_holding`] with perturbation loads `extra` beside the gravity loads.
+pub fn static_inverse_holding_with(
+    plant: &Plant,
+    target_z_mm: &[f64; 5],
+    extra: &ExtraLoads,
+) -> Result<StaticSolution, StaticsError> {
     for (k, z) in target_z_mm.iter().enumerate() {
         if !z.is_finite() {
             return Err(PlantError::InvalidInput {
@@ -231,6 +251,7 @@ pub fn static_inverse_holding(
         &start_sides,
         &held_uz_mm,
         time_s,
+        extra,
     )?;
 
     let mut state = plant.initial_state();
@@ -244,8 +265,15 @@ pub fn static_inverse_holding(
         &per_activation_n,
     )?;
 
-    let (u, activation, residual_n, polish_iterations) =
-        inverse::polish_activations(plant, &layout, &forces.displacement, &act0, &sides, time_s)?;
+    let (u, activation, residual_n, polish_iterations) = inverse::polish_activations(
+        plant,
+        &layout,
+        &forces.displacement,
+        &act0,
+        &sides,
+        time_s,
+        extra,
+    )?;
     if residual_n.is_nan() || residual_n > ACCEPTED_RESIDUAL_N {
         return Err(StaticsError::NoConvergence {
             stage: "static inverse (activation stage)".into(),
@@ -257,7 +285,8 @@ pub fn static_inverse_holding(
     state.displacement = u.clone();
     let inputs = PlantInputs {
         activation,
-        extra_load_n: [0.0; 5],
+        extra_load_n: extra.force_n,
+        extra_moment_nmm: extra.moment_nmm,
     };
     let outputs = plant.outputs(&state, &inputs);
     for (m, &a) in activation.iter().enumerate() {
@@ -376,6 +405,7 @@ mod tests {
                 &[0; 5],
                 &[0.0; 5],
                 reference.time_s,
+                &ExtraLoads::NONE,
             )
             .unwrap();
             assert_eq!(sides, reference.active_side, "case {case}");
@@ -402,6 +432,7 @@ mod tests {
             &s.active_side,
             &[0.0; 5],
             s.time_s,
+            &ExtraLoads::NONE,
         )
         .unwrap();
         let mut state = p.initial_state();
@@ -414,7 +445,7 @@ mod tests {
             &per_activation,
         )
         .unwrap();
-        let r = p.static_residual(&forces.displacement, &act, s.time_s, &[0.0; 5]);
+        let r = p.static_residual(&forces.displacement, &act, s.time_s, &ExtraLoads::NONE);
         let res = r.iter().fold(0.0f64, |m, x| m.max(x.abs()));
         assert!(
             res < 1e-8,
