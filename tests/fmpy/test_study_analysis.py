@@ -19,10 +19,10 @@ sys.path.insert(0, str(REPO / "harness" / "python"))
 
 from spine_fmpy.paper import NODES, SEGMENTS, TABLE3_CONTROL  # noqa: E402
 from spine_fmpy.study import band, load_spec, samples  # noqa: E402
-from spine_fmpy.study.shipped import BAND, SENSITIVITY, STUDIES  # noqa: E402
+from spine_fmpy.study.shipped import BAND, SENSITIVITY, STEADY, STUDIES  # noqa: E402
 
 
-@pytest.mark.parametrize("name,count", [(BAND, 5 * 3**5), (SENSITIVITY, 256 * (12 + 2))])
+@pytest.mark.parametrize("name,count", [(BAND, 5 * 3**5), (SENSITIVITY, 16 * (12 + 2)), (STEADY, 256 * (8 + 2))])
 def test_the_shipped_specs_validate_against_the_fmus(name, count):
     fmu_path("SpinePlant"), fmu_path("NeuroFuzzyController")
     spec = load_spec(STUDIES / f"{name}.toml", dist_dir())

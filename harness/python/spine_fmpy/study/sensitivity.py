@@ -62,7 +62,7 @@ def markdown(summary: dict, labels: dict | None = None) -> str:
     labels = labels or {}
     lines = []
     for entry in summary["cases"]:
-        lines.append(f"### Case {entry['case']}\n")
+        lines.append(f"#### Case {entry['case']}\n")
         lines.append(f"{entry['blocks'] - entry['dropped_blocks']} of {entry['blocks']} Saltelli blocks used "
                      f"({entry['dropped_blocks']} dropped: a sample in them did not complete).\n")
         for name, result in entry["outputs"].items():
@@ -70,13 +70,25 @@ def markdown(summary: dict, labels: dict | None = None) -> str:
             if "constant" in result:
                 lines.append(f"**{title}**: constant ({result['constant']:.4g}) over the samples.\n")
                 continue
-            lines.append(f"**{title}** (mean {result['mean']:.4g}, sd {result['std']:.3g})\n")
+            lines.append(f"**{title}** (mean {result['mean']:.4g}, sd {result['std']:.3g}). {headline(summary, result)}\n")
             lines += ["| parameter | S1 | ST |", "|---|---|---|"]
             for i, parameter in enumerate(summary["parameters"]):
                 lines.append(f"| {parameter} | {result['S1'][i]:.3f} ± {result['S1_conf'][i]:.3f} "
                              f"| {result['ST'][i]:.3f} ± {result['ST_conf'][i]:.3f} |")
             lines.append("")
     return "\n".join(lines)
+
+
+def headline(summary: dict, result: dict) -> str:
+    """One sentence: the parameters by total index (those whose interval excludes 0.05), and how
+    wide the intervals are."""
+    order = sorted(range(len(summary["parameters"])), key=lambda i: -result["ST"][i])
+    clear = [i for i in order if result["ST"][i] - result["ST_conf"][i] > 0.05]
+    widest = max(max(result["S1_conf"]), max(result["ST_conf"]))
+    named = ", ".join(f"{summary['parameters'][i]} (ST {result['ST'][i]:.2f} ± {result['ST_conf'][i]:.2f})" for i in clear)
+    lead = f"Total index clearly above 0.05: {named}." if clear else "No total index is clearly above 0.05."
+    width = "wide" if widest > 0.1 else "narrow"
+    return f"{lead} The intervals are {width}: half-widths up to {widest:.2f}."
 
 
 def figure(summary: dict, path, labels: dict | None = None) -> None:

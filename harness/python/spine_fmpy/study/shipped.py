@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 import time
 import tomllib
@@ -32,21 +33,30 @@ STUDIES = Path(__file__).resolve().parents[2] / "studies"
 
 BAND = "table3-band"
 SENSITIVITY = "sensitivity"
+"""The transient's sensitivity (co-simulations)."""
+STEADY = "sensitivity-steady"
+"""The steady loads' sensitivity (static inverse)."""
 
 LABELS = {
-    "compression_L5_S1": "L5-S1 compression at 20 s (N)",
-    "muscle_force_sum": "sum of the ten muscle forces at 20 s (N)",
+    "compression_L5_S1": "L5-S1 compression, steady (static inverse) (N)",
+    "muscle_force_sum": "sum of the ten muscle forces, steady (static inverse) (N)",
     "peak_error": "peak |target − z| over the run, any level (mm)",
+    "late_peak_error": "peak |target − z| from 1 s to the end of the run (3 s), any level (mm)",
     "peak_muscle_force": "peak muscle force over the run, any muscle (N)",
 }
 
-THROUGHPUT_BASE_SAMPLES = 4
-"""Base samples of the throughput measurement: 4·(12 + 2) = 56 co-simulations of the sensitivity study."""
+THROUGHPUT_BASE_SAMPLES = 2
+"""Base samples of the throughput measurement: 2·(12 + 2) = 28 co-simulations of the transient
+sensitivity study."""
+
+THROUGHPUT_STOP_S = 1.0
+"""Simulated time of each throughput sample (s): a third of the study's, so that the measurement
+(run twice: serially and on the cluster) costs less than the study itself."""
 
 
 def load(name: str, quick: bool, dist: Path | None) -> Spec:
     """A shipped spec; `quick` shrinks it (band: 2 levels, cases 3 and 4; sensitivity: n = 8,
-    2 s runs)."""
+    2 s runs; steady sensitivity: n = 16)."""
     path = STUDIES / f"{name}.toml"
     data = tomllib.loads(path.read_text(encoding="utf-8"))
     if quick:
@@ -54,6 +64,8 @@ def load(name: str, quick: bool, dist: Path | None) -> Spec:
             data["cases"] = [3, 4]
             for entry in data["parameters"].values():
                 entry["levels"] = 2
+        elif name == STEADY:
+            data["design"]["n"] = 16
         else:
             data["design"]["n"] = 8
             data["simulation"]["stop"] = 2.0
@@ -116,13 +128,13 @@ def run_band(out: Path, quick: bool, where: dict, dist: Path | None) -> tuple[di
     return summary, _run_facts(report)
 
 
-def run_sensitivity(out: Path, quick: bool, where: dict, dist: Path | None) -> tuple[dict, dict, Spec]:
-    """The sensitivity study and its indices."""
-    spec = load(SENSITIVITY, quick, dist)
-    report = run_study(spec, out / f"{SENSITIVITY}.csv", **where)
+def run_sensitivity(name: str, out: Path, quick: bool, where: dict, dist: Path | None) -> tuple[dict, dict, Spec]:
+    """A sensitivity study (`SENSITIVITY` or `STEADY`) and its indices."""
+    spec = load(name, quick, dist)
+    report = run_study(spec, out / f"{name}.csv", **where)
     summary = sensitivity.analyse(spec, report.rows)
-    sensitivity.figure(summary, out / f"{SENSITIVITY}.png", LABELS)
-    (out / f"{SENSITIVITY}.json").write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
+    sensitivity.figure(summary, out / f"{name}.png", LABELS)
+    (out / f"{name}.json").write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
     return summary, _run_facts(report), spec
 
 
@@ -132,15 +144,16 @@ def _run_facts(report) -> dict:
 
 
 def throughput(out: Path, quick: bool, workers: int | None, dist: Path | None) -> dict:
-    """The same samples (the sensitivity study at n = 4, full length) serially and on a
-    LocalCluster: samples per second of each, measured now (fresh files, nothing reused)."""
+    """The same samples (the transient sensitivity study at n = THROUGHPUT_BASE_SAMPLES, each
+    THROUGHPUT_STOP_S long) serially and on a LocalCluster: samples per second of each, measured
+    now (fresh files, nothing reused)."""
     path = STUDIES / f"{SENSITIVITY}.toml"
     data = tomllib.loads(path.read_text(encoding="utf-8"))
     data["design"]["n"] = THROUGHPUT_BASE_SAMPLES
-    if quick:
-        data["simulation"]["stop"] = 2.0
+    data["simulation"]["stop"] = THROUGHPUT_STOP_S
     spec = parse_spec(data, path, dist)
     folder = out / "throughput"
+    load_before = os.getloadavg()
     serial = run_study(spec, folder / "serial.csv", serial=True, overwrite=True)
     started = time.perf_counter()
     cluster = run_study(spec, folder / "cluster.csv", workers=workers, overwrite=True)
@@ -156,12 +169,15 @@ def throughput(out: Path, quick: bool, workers: int | None, dist: Path | None) -
         "cluster_seconds_with_startup": with_startup,
         "speedup": cluster.throughput() / serial.throughput() if serial.throughput() else None,
         "same_rows": same,
+        "cpus": os.cpu_count(),
+        "load_average_1_5_15_min_before": list(load_before),
+        "load_average_1_5_15_min_after": list(os.getloadavg()),
     }
     (out / "throughput.json").write_text(json.dumps(facts, indent=2) + "\n", encoding="utf-8")
     return facts
 
 
-def report_markdown(quick: bool, band_summary, band_facts, sens_summary, sens_facts, sens_spec, speed) -> str:
+def report_markdown(quick: bool, band_summary, band_facts, sensitivities: list, speed) -> str:
     """The report section."""
     o = []
     if quick:
@@ -184,16 +200,19 @@ def report_markdown(quick: bool, band_summary, band_facts, sens_summary, sens_fa
                        for c, l in inside if not l["inside"]]
             if outside:
                 o.append("No admissible error reaches: " + "; ".join(outside) + ".\n")
-    if sens_summary is not None:
-        o.append("### Sensitivity: Sobol' indices\n")
-        o.append(f"Saltelli's scheme, n = {sens_summary['base_samples']} base samples, "
-                 f"{sens_facts['samples']} co-simulations ({_statuses(sens_facts)}); "
-                 f"{int(100 * sens_summary['confidence'])} % bootstrap intervals. Ranges:\n")
+    for name, sens_summary, sens_facts, sens_spec in sensitivities:
+        what = "the steady loads" if sens_spec.method == "statics" else "the transient"
+        runs = "static-inverse solves" if sens_spec.method == "statics" else (
+            f"co-simulations of {sens_spec.experiment.stop:g} s at {1e3 * sens_spec.experiment.step:g} ms")
+        o.append(f"### Sensitivity of {what}: Sobol' indices\n")
+        o.append(f"{sens_spec.title} (`{name}.toml`). Saltelli's scheme, n = {sens_summary['base_samples']} base samples, "
+                 f"{sens_facts['samples']} {runs} ({_statuses(sens_facts)}); "
+                 f"{int(100 * sens_summary['confidence'])} % bootstrap intervals (± half-widths). Ranges:\n")
         o += ["| parameter | distribution | bounds | why |", "|---|---|---|---|"]
         for p in sens_spec.parameters:
             o.append(f"| {p.name} | {p.distribution} | [{p.bounds[0]:.4g}, {p.bounds[1]:.4g}] | {p.why} |")
         o.append("")
-        o.append(f"![Sobol indices]({SENSITIVITY}.png)\n")
+        o.append(f"![Sobol indices, {what}]({name}.png)\n")
         o.append(sensitivity.markdown(sens_summary, LABELS))
     if speed is not None:
         o.append("### Throughput\n")
@@ -201,7 +220,10 @@ def report_markdown(quick: bool, band_summary, band_facts, sens_summary, sens_fa
                  f"{speed['serial_samples_per_s']:.2f} samples/s, on a LocalCluster of {speed['cluster_workers']} worker processes "
                  f"{speed['cluster_samples_per_s']:.2f} samples/s ({speed['speedup']:.2f}×; "
                  f"{speed['cluster_seconds_with_startup']:.1f} s including the cluster's start); rows identical: "
-                 f"{'yes' if speed['same_rows'] else 'NO'}.\n")
+                 f"{'yes' if speed['same_rows'] else 'NO'}. Measured on a machine of {speed['cpus']} CPUs shared with other "
+                 f"jobs (1-minute load average {speed['load_average_1_5_15_min_before'][0]:.1f} before, "
+                 f"{speed['load_average_1_5_15_min_after'][0]:.1f} after): the figures are what this run got, "
+                 f"not the scaling of an idle machine.\n")
     return "\n".join(o)
 
 
@@ -214,7 +236,7 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m spine_fmpy.study.shipped", description=__doc__.split("\n\n")[0])
     p.add_argument("--out", type=Path, default=Path("results/studies"))
     p.add_argument("--quick", action="store_true", help="shrunken studies, to check the pipeline")
-    p.add_argument("--only", choices=[BAND, SENSITIVITY], help="run one study")
+    p.add_argument("--only", choices=[BAND, STEADY, SENSITIVITY], help="run one study")
     p.add_argument("--no-throughput", action="store_true", help="skip the serial-against-cluster measurement")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--workers", type=int)
@@ -224,17 +246,20 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
     where = {"workers": args.workers, "scheduler": args.scheduler, "serial": args.serial}
-    band_summary = band_facts = sens_summary = sens_facts = sens_spec = speed = None
+    band_summary = band_facts = speed = None
+    sensitivities = []
     if args.only in (None, BAND):
         band_summary, band_facts = run_band(args.out, args.quick, where, args.dist)
         print(f"{BAND}: {_statuses(band_facts)}; {band_facts['throughput']:.2f} samples/s")
-    if args.only in (None, SENSITIVITY):
-        sens_summary, sens_facts, sens_spec = run_sensitivity(args.out, args.quick, where, args.dist)
-        print(f"{SENSITIVITY}: {_statuses(sens_facts)}; {sens_facts['throughput']:.2f} samples/s")
+    for name in (STEADY, SENSITIVITY):
+        if args.only in (None, name):
+            sens_summary, sens_facts, sens_spec = run_sensitivity(name, args.out, args.quick, where, args.dist)
+            sensitivities.append((name, sens_summary, sens_facts, sens_spec))
+            print(f"{name}: {_statuses(sens_facts)}; {sens_facts['throughput']:.2f} samples/s")
     if not args.no_throughput and args.only is None:
         speed = throughput(args.out, args.quick, args.workers, args.dist)
         print(f"throughput: serial {speed['serial_samples_per_s']:.2f}, cluster {speed['cluster_samples_per_s']:.2f} samples/s")
-    text = report_markdown(args.quick, band_summary, band_facts, sens_summary, sens_facts, sens_spec, speed)
+    text = report_markdown(args.quick, band_summary, band_facts, sensitivities, speed)
     (args.out / "report.md").write_text(text + "\n", encoding="utf-8")
     print(f"wrote {args.out / 'report.md'}")
     return 0
