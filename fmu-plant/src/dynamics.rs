@@ -20,6 +20,15 @@ use crate::error::PlantError;
 use crate::names::{MUSCLE_NAMES, N_LEVELS, N_MUSCLES, NODE_NAMES};
 use crate::plant::{HALF_BANDWIDTH, Plant, TangentRequest};
 
+/// The most work one `advance` may do, in residual evaluations times dofs: 2e7. A step the FMU
+/// admits (at most 2e6 dof-sub-steps) needs 1-4 residual evaluations per sub-step when its
+/// Newton iterations converge, 8e6 at most; a step whose sub-step keeps halving (Newton failing
+/// at the nominal size, succeeding at a fraction of it, failing again after doubling back) can
+/// need h / `min_substep_s` sub-steps of up to `max_newton_iterations` evaluations each, and ran
+/// for minutes before this bound. At the measured 110-290 ns per dof and converging sub-step
+/// (about 2 evaluations), 2e7 is 1-3 s.
+pub const MAX_DOF_RESIDUALS_PER_ADVANCE: f64 = 2e7;
+
 /// Coefficients of the generalised-α method for a given ρ∞.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GeneralisedAlpha {
@@ -420,7 +429,9 @@ impl Plant {
 
     /// Integrates the workspace's (un, vn, an) from `t0_s` over `h_s` seconds in sub-steps of
     /// at most `max_substep_s`: a failed Newton iteration halves the sub-step (an error below
-    /// `min_substep_s`), and each success doubles it back toward the nominal size.
+    /// `min_substep_s`), and each success doubles it back toward the nominal size. The work is
+    /// bounded: more than [`MAX_DOF_RESIDUALS_PER_ADVANCE`] residual evaluations times dofs is an
+    /// error.
     fn integrate(
         &self,
         ws: &mut Workspace,
@@ -444,6 +455,16 @@ impl Plant {
             let mut dt_try = dt.min(remaining);
             if remaining - dt_try < 1e-9 * dt_nom {
                 dt_try = remaining;
+            }
+            let work = report.residual_evaluations as f64 * self.n_dofs() as f64;
+            if work > MAX_DOF_RESIDUALS_PER_ADVANCE {
+                return Err(PlantError::WorkLimit {
+                    time_s: t,
+                    step_s: h_s,
+                    residual_evaluations: report.residual_evaluations,
+                    dofs: self.n_dofs(),
+                    substep_s: dt_try,
+                });
             }
             match self.substep(ws, act, extra, t, dt_try, report) {
                 Ok(()) => {

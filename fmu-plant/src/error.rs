@@ -45,6 +45,26 @@ pub enum PlantError {
         /// Infinity norm of the last residual (N, N·mm for rotational dofs).
         residual_n: f64,
     },
+    /// A step needed more work than one call affords
+    /// ([`crate::dynamics::MAX_DOF_RESIDUALS_PER_ADVANCE`]): its sub-step kept halving.
+    #[error(
+        "the step of {step_s} s stopped at t = {time_s} s after {residual_evaluations} residual \
+         evaluations on {dofs} dofs (sub-step {substep_s} s), more than one step affords \
+         (2e7 residual evaluations times dofs): the Newton iterations keep failing at the \
+         nominal sub-step; take shorter steps, or lower the loads or beam.elements_per_segment"
+    )]
+    WorkLimit {
+        /// Simulated time at which it stopped (s).
+        time_s: f64,
+        /// The step asked for (s).
+        step_s: f64,
+        /// Residual evaluations done.
+        residual_evaluations: usize,
+        /// Degrees of freedom of the mesh.
+        dofs: usize,
+        /// The sub-step being tried (s).
+        substep_s: f64,
+    },
     /// A static analysis did not converge (used by `statics`).
     #[error("no convergence in {what}: {detail}")]
     NoConvergence {

@@ -157,6 +157,9 @@ fn step_failure(e: PlantError) -> ModelError {
         PlantError::NewtonFailed { .. } => ModelError::discard(format!(
             "the plant's implicit integrator failed (typically a collapsing spine), the simulation must stop: {e}"
         )),
+        PlantError::WorkLimit { .. } => ModelError::discard(format!(
+            "the plant's implicit integrator gave up, the simulation must stop: {e}"
+        )),
         other => ModelError::error(other.to_string()),
     }
 }

@@ -231,6 +231,44 @@ fn a_step_needing_more_sub_steps_than_one_call_affords_is_refused() {
     );
 }
 
+/// Found by the call-sequence fuzzer (fmi-fuzz, seed 20261216, sequence 4324): loads far beyond
+/// any body's on a fine mesh (56 elements per segment, 840 dofs) make Newton fail at the nominal
+/// sub-step, and the sub-step halves, succeeds, doubles and fails again, thousands of times: one
+/// step of 0.1 s, which the sub-step count check admits (100 sub-steps), ran for 25 s and returned
+/// fmi2OK. The integrator now stops a step whose residual evaluations exceed what one call affords:
+/// the step is discarded with the reason, after a bounded amount of work.
+#[test]
+fn a_step_whose_sub_steps_keep_halving_is_discarded_after_a_bounded_amount_of_work() {
+    let i = instantiate();
+    assert_eq!(i.setup(0.0), OK);
+    let named = [
+        ("load.L3.extra", 47321.09080540229),
+        ("load.L1.extra", 0.08057923545627024),
+        ("load.L2.P", 27893.91087571616),
+        ("beam.I", 116715.24270224561),
+        ("muscle.f_max", 822.8802833517258),
+        ("geometry.L4.X", 72.47863404978503),
+    ];
+    for (name, value) in named {
+        assert_eq!(
+            i.set_named(&[name], &[value]),
+            OK,
+            "{name}: {:?}",
+            i.messages()
+        );
+    }
+    assert_eq!(i.set_integer(fmu().vr("beam.elements_per_segment"), 56), OK);
+    assert_eq!(i.enter_init(), OK, "{:?}", i.messages());
+    assert_eq!(i.exit_init(), OK, "{:?}", i.messages());
+    let s = i.step(0.0, 0.1);
+    assert_eq!(s, fmi_testkit::DISCARD, "{:?}", i.messages());
+    assert!(
+        i.last().text.contains("residual evaluations"),
+        "{:?}",
+        i.last()
+    );
+}
+
 /// FNV-1a-64, the checksum of a serialised FMU state (anyone can recompute it).
 fn fnv1a(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
