@@ -1,9 +1,10 @@
-//! `cargo xtask dist | reproduce | test | msrv | study`: build and package the FMUs, run everything.
+//! `cargo xtask dist | reproduce | test | msrv | study | fuzz`: build and package the FMUs, run everything.
 //!
 //! `cargo xtask` is an alias (see `.cargo/config.toml`) for `cargo run --quiet --package xtask --`.
 
 mod dist;
 mod fmus;
+mod fuzz;
 #[cfg(test)]
 mod layout;
 mod msrv;
@@ -29,6 +30,10 @@ commands:
   msrv              the rust-version against the locked dependencies' and the language features'
                     floors, then `cargo check` of every target with that toolchain (rustup installs
                     it when missing)
+  fuzz --sequences N [--seed S] [--jobs J] [--time-limit-s T]
+                    dist + release fmi-fuzz, then N fuzzed FMI call sequences over every packaged
+                    FMU, each batch in a child process; writes target/fuzz/findings.json and fails
+                    on any finding (crash, hang, NaN after fmi2OK, an illegal call accepted)
   study [--quick]   the shipped parameter studies on Dask (Table 3 band, Sobol' sensitivity) into
                     results/studies/ (--quick: shrunken, into target/studies-quick/)
   help              this text";
@@ -42,6 +47,7 @@ fn main() -> ExitCode {
         ["test"] => test_suite::run(),
         ["msrv"] => msrv::run().map(|note| println!("xtask: {note}")),
         ["study", rest @ ..] => study::run(rest),
+        ["fuzz", rest @ ..] => fuzz::run(rest),
         ["help"] | ["--help"] | ["-h"] => {
             println!("{USAGE}");
             Ok(())
