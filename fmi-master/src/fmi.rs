@@ -1,6 +1,7 @@
-//! Loading FMI 2.0 co-simulation FMUs: archive extraction, modelDescription parsing, binary loading,
-//! and a safe API over the instance. Every input is bounded ([`limits`]) and checked before it is
-//! used; only a binary inside the FMU is ever loaded ([`loading`]).
+//! Loading FMI 2.0 and FMI 3.0 co-simulation FMUs: archive extraction, modelDescription parsing,
+//! binary loading, and one safe API over the instances of both standards. Every input is bounded
+//! ([`limits`]) and checked before it is used, whatever its standard; only a binary inside the FMU
+//! is ever loaded ([`loading`]).
 //!
 //! ```no_run
 //! use std::sync::Arc;
@@ -30,11 +31,11 @@ pub(crate) mod xml;
 pub use binary::preload_global;
 pub use error::{FmiError, InvalidAttribute};
 pub(crate) use fmu::FmuInner;
-pub use fmu::{Fmu, PLATFORM, file_uri};
-pub use instance::{FmuState, Instance};
+pub use fmu::{Fmu, PLATFORM, PLATFORM3, file_uri, platform};
+pub use instance::{FmuState, Instance, StepReport};
 pub use logger::{CollectingSink, LogMessage, LogSink, NullSink, StderrSink};
 pub use model_description::{
-    Causality, Initial, ModelDescription, ModelStructure, ScalarVariable, Unknown, Value,
-    Variability, VariableType,
+    Causality, FmiVersion, Initial, ModelDescription, ModelStructure, ScalarVariable, Unknown,
+    Value, Variability, VariableType,
 };
 pub use status::Status;

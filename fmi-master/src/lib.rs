@@ -1,4 +1,4 @@
-//! FMI 2.0 co-simulation importer and fixed-step master: FMU loading ([`fmi`]), system
+//! FMI 2.0 and 3.0 co-simulation importer and fixed-step master: FMU loading ([`fmi`]), system
 //! descriptions in SSP 1.0 ([`ssp`]), the Jacobi and Gauss-Seidel algorithms ([`master`]) and
 //! recorded results ([`results`]).
 //!

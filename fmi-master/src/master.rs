@@ -56,7 +56,7 @@ mod order;
 mod recording;
 mod simulation;
 
-pub use error::{MasterError, StepFailure};
+pub use error::{MasterError, StepFailure, StepStop};
 pub use experiment::{Algorithm, Experiment};
 pub use order::{derived_order, given_order};
 pub use simulation::{RunOutcome, Simulation};

@@ -1,5 +1,6 @@
 //! The master's per-step path does not allocate: a run of 2000 steps makes exactly as many heap
-//! allocations as a run of 20 (counted by a global allocator wrapper), with both algorithms.
+//! allocations as a run of 20 (counted by a global allocator wrapper), with both algorithms, with
+//! FMI 2.0 components, FMI 3.0 ones, and one of each.
 
 use std::alloc::{GlobalAlloc, Layout, System as SystemAllocator};
 use std::sync::Arc;
@@ -8,7 +9,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use fmi_master::fmi::NullSink;
 use fmi_master::master::{Algorithm, Experiment, Simulation};
 use fmi_master::results::NoResults;
-use test_support::toy_loop_system;
+use test_support::{ToyStandard, toy_loop_system_of};
 
 struct Counting;
 
@@ -29,9 +30,14 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-fn allocations_of_a_run(steps: usize, algorithm: Algorithm) -> usize {
+fn allocations_of_a_run(
+    steps: usize,
+    algorithm: Algorithm,
+    standards: (ToyStandard, ToyStandard),
+) -> usize {
     // Units that convert (m → mm), so the conversion path is exercised too.
-    let system = toy_loop_system("alloc");
+    let stem = format!("alloc-{:?}-{:?}", standards.0, standards.1);
+    let system = toy_loop_system_of(&stem, standards.0, standards.1);
     let experiment = Experiment {
         start: 0.0,
         stop: steps as f64 * 0.001,
@@ -52,12 +58,15 @@ fn allocations_of_a_run(steps: usize, algorithm: Algorithm) -> usize {
 
 #[test]
 fn the_stepping_loop_does_not_allocate() {
-    for algorithm in [Algorithm::Jacobi, Algorithm::GaussSeidel { order: None }] {
-        let short = allocations_of_a_run(20, algorithm.clone());
-        let long = allocations_of_a_run(2000, algorithm.clone());
-        assert_eq!(
-            short, long,
-            "{algorithm:?}: allocations grow with the number of steps"
-        );
+    use ToyStandard::{Fmi2, Fmi3};
+    for standards in [(Fmi2, Fmi2), (Fmi3, Fmi3), (Fmi2, Fmi3)] {
+        for algorithm in [Algorithm::Jacobi, Algorithm::GaussSeidel { order: None }] {
+            let short = allocations_of_a_run(20, algorithm.clone(), standards);
+            let long = allocations_of_a_run(2000, algorithm.clone(), standards);
+            assert_eq!(
+                short, long,
+                "{standards:?} {algorithm:?}: allocations grow with the number of steps"
+            );
+        }
     }
 }

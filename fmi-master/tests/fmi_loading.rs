@@ -226,15 +226,24 @@ fn a_missing_binary_names_the_expected_path() {
 }
 
 #[test]
-fn model_exchange_only_and_fmi3_are_refused() {
+fn model_exchange_only_and_other_fmi_versions_are_refused() {
     let md = toy_model_description("toy", &ToyUnits::default());
     let me = md.replace("<CoSimulation", "<ModelExchange");
     let text = load_error(&toy_fmu_with("me", "toy", &me, false));
     assert!(text.contains("no <CoSimulation> interface"), "{text}");
+    let v1 = md.replace("fmiVersion=\"2.0\"", "fmiVersion=\"1.0\"");
+    let text = load_error(&toy_fmu_with("v1", "toy", &v1, false));
+    assert!(
+        text.contains(
+            "<fmiModelDescription> attribute `fmiVersion` = \"1.0\" is invalid (allowed: 2.0, 3.0)"
+        ),
+        "{text}"
+    );
+    // An FMI 2.0 description that only claims 3.0 is read as FMI 3.0 and misses what 3.0 needs.
     let v3 = md.replace("fmiVersion=\"2.0\"", "fmiVersion=\"3.0\"");
     let text = load_error(&toy_fmu_with("v3", "toy", &v3, false));
     assert!(
-        text.contains("fmiVersion \"3.0\" is not supported (allowed: 2.0)"),
+        text.contains("<fmiModelDescription> has no required attribute `instantiationToken`"),
         "{text}"
     );
 }

@@ -1,10 +1,11 @@
-//! The FMU's shared library: the FMI 2.0 C types and every function a co-simulation FMU must
-//! export, resolved once at load time with libloading.
+//! The FMU's shared library: the FMI 2.0 and FMI 3.0 C types and the co-simulation functions,
+//! resolved once at load time with libloading: every function FMI 2.0 requires, and of FMI 3.0
+//! every function this master calls (see [`Functions3`]).
 
 use std::ffi::{c_char, c_int, c_uint, c_void};
 use std::path::{Path, PathBuf};
 
-use super::FmiError;
+use super::{FmiError, FmiVersion};
 
 /// `fmi2Component`: the FMU's instance handle.
 pub type Component = *mut c_void;
@@ -36,28 +37,45 @@ pub struct CallbackFunctions {
     pub component_environment: *mut c_void,
 }
 
-macro_rules! fmi2_functions {
-    ($($field:ident : $symbol:literal => fn($($arg:ty),*) $(-> $ret:ty)?;)*) => {
-        /// Every function of the FMI 2.0 common and co-simulation API, as raw pointers into the
-        /// loaded library (valid while the [`Library`] that holds them is alive).
+/// `fmi3Instance`: the FMU's instance handle.
+pub type Instance3 = *mut c_void;
+/// `fmi3Status` as returned over the C boundary.
+pub type RawStatus3 = c_int;
+
+/// `fmi3LogMessageCallback` (not variadic: the message comes formatted).
+pub type LogMessage3Fn =
+    unsafe extern "C" fn(*mut c_void, RawStatus3, *const c_char, *const c_char);
+
+/// `fmi3IntermediateUpdateCallback` (this master passes NULL).
+pub type IntermediateUpdate3Fn =
+    unsafe extern "C" fn(*mut c_void, f64, bool, bool, bool, bool, *mut bool, *mut f64);
+
+// fmi3GetBoolean writes C `bool`s; they are read as bytes (any non-zero byte is true), so that
+// a value other than 0 or 1 written by an FMU never becomes an invalid Rust `bool`.
+macro_rules! fmi_functions {
+    ($(#[$doc:meta])* $name:ident, $header:literal {
+        $($field:ident : $symbol:literal => fn($($arg:ty),*) $(-> $ret:ty)?;)*
+    }) => {
+        $(#[$doc])*
         #[allow(missing_docs)]
-        pub struct Functions {
+        pub struct $name {
             $(pub $field: unsafe extern "C" fn($($arg),*) $(-> $ret)?,)*
         }
 
-        impl Functions {
-            /// Names of all functions that are resolved (common + co-simulation API).
+        impl $name {
+            /// Names of all functions that are resolved.
             pub const SYMBOLS: &'static [&'static str] = &[$($symbol),*];
 
-            fn resolve(library: &libloading::Library, path: &Path) -> Result<Functions, FmiError> {
-                Ok(Functions {
+            fn resolve(library: &libloading::Library, path: &Path) -> Result<$name, FmiError> {
+                Ok($name {
                     $($field: {
-                        // SAFETY: the type is that of the FMI 2.0 header for this symbol.
+                        // SAFETY: the type is that of the official header for this symbol.
                         let symbol = unsafe {
                             library.get::<unsafe extern "C" fn($($arg),*) $(-> $ret)?>($symbol)
                         }
                         .map_err(|_| FmiError::MissingSymbol {
                             path: path.to_path_buf(),
+                            standard: $header,
                             symbol: $symbol.to_string(),
                         })?;
                         *symbol
@@ -68,7 +86,10 @@ macro_rules! fmi2_functions {
     };
 }
 
-fmi2_functions! {
+fmi_functions! {
+    /// Every function of the FMI 2.0 common and co-simulation API, as raw pointers into the
+    /// loaded library (valid while the [`Library`] that holds them is alive).
+    Functions, "FMI 2.0" {
     get_types_platform: "fmi2GetTypesPlatform" => fn() -> *const c_char;
     get_version: "fmi2GetVersion" => fn() -> *const c_char;
     set_debug_logging: "fmi2SetDebugLogging" => fn(Component, Fmi2Boolean, usize, *const *const c_char) -> RawStatus;
@@ -103,12 +124,70 @@ fmi2_functions! {
     get_integer_status: "fmi2GetIntegerStatus" => fn(Component, c_int, *mut c_int) -> RawStatus;
     get_boolean_status: "fmi2GetBooleanStatus" => fn(Component, c_int, *mut Fmi2Boolean) -> RawStatus;
     get_string_status: "fmi2GetStringStatus" => fn(Component, c_int, *mut *const c_char) -> RawStatus;
+}}
+
+fmi_functions! {
+    /// The functions of the FMI 3.0 API this master calls on a co-simulation FMU (the standard
+    /// makes an FMU export them all; one missing is an error naming it), as raw pointers into
+    /// the loaded library (valid while the [`Library`] that holds them is alive). Event mode,
+    /// clocks, the other types' getters and setters, directional derivatives and configuration
+    /// mode are not used.
+    Functions3, "FMI 3.0" {
+    get_version: "fmi3GetVersion" => fn() -> *const c_char;
+    set_debug_logging: "fmi3SetDebugLogging" => fn(Instance3, bool, usize, *const *const c_char) -> RawStatus3;
+    instantiate_co_simulation: "fmi3InstantiateCoSimulation" => fn(*const c_char, *const c_char, *const c_char, bool, bool, bool, bool, *const ValueReference, usize, *mut c_void, Option<LogMessage3Fn>, Option<IntermediateUpdate3Fn>) -> Instance3;
+    free_instance: "fmi3FreeInstance" => fn(Instance3);
+    enter_initialization_mode: "fmi3EnterInitializationMode" => fn(Instance3, bool, f64, f64, bool, f64) -> RawStatus3;
+    exit_initialization_mode: "fmi3ExitInitializationMode" => fn(Instance3) -> RawStatus3;
+    terminate: "fmi3Terminate" => fn(Instance3) -> RawStatus3;
+    reset: "fmi3Reset" => fn(Instance3) -> RawStatus3;
+    get_float64: "fmi3GetFloat64" => fn(Instance3, *const ValueReference, usize, *mut f64, usize) -> RawStatus3;
+    set_float64: "fmi3SetFloat64" => fn(Instance3, *const ValueReference, usize, *const f64, usize) -> RawStatus3;
+    get_int32: "fmi3GetInt32" => fn(Instance3, *const ValueReference, usize, *mut i32, usize) -> RawStatus3;
+    set_int32: "fmi3SetInt32" => fn(Instance3, *const ValueReference, usize, *const i32, usize) -> RawStatus3;
+    get_boolean: "fmi3GetBoolean" => fn(Instance3, *const ValueReference, usize, *mut u8, usize) -> RawStatus3;
+    set_boolean: "fmi3SetBoolean" => fn(Instance3, *const ValueReference, usize, *const bool, usize) -> RawStatus3;
+    get_string: "fmi3GetString" => fn(Instance3, *const ValueReference, usize, *mut *const c_char, usize) -> RawStatus3;
+    set_string: "fmi3SetString" => fn(Instance3, *const ValueReference, usize, *const *const c_char, usize) -> RawStatus3;
+    get_fmu_state: "fmi3GetFMUState" => fn(Instance3, *mut FmuStatePtr) -> RawStatus3;
+    set_fmu_state: "fmi3SetFMUState" => fn(Instance3, FmuStatePtr) -> RawStatus3;
+    free_fmu_state: "fmi3FreeFMUState" => fn(Instance3, *mut FmuStatePtr) -> RawStatus3;
+    serialized_fmu_state_size: "fmi3SerializedFMUStateSize" => fn(Instance3, FmuStatePtr, *mut usize) -> RawStatus3;
+    serialize_fmu_state: "fmi3SerializeFMUState" => fn(Instance3, FmuStatePtr, *mut u8, usize) -> RawStatus3;
+    deserialize_fmu_state: "fmi3DeserializeFMUState" => fn(Instance3, *const u8, usize, *mut FmuStatePtr) -> RawStatus3;
+    do_step: "fmi3DoStep" => fn(Instance3, f64, f64, bool, *mut bool, *mut bool, *mut bool, *mut f64) -> RawStatus3;
+}}
+
+/// The resolved functions of one standard.
+pub enum Api {
+    /// An FMI 2.0 binary.
+    Fmi2(Box<Functions>),
+    /// An FMI 3.0 binary.
+    Fmi3(Box<Functions3>),
 }
 
-/// An opened FMU shared library with all its FMI 2.0 functions resolved.
+impl Api {
+    /// The standard whose functions these are.
+    pub fn version(&self) -> FmiVersion {
+        match self {
+            Api::Fmi2(_) => FmiVersion::Fmi2,
+            Api::Fmi3(_) => FmiVersion::Fmi3,
+        }
+    }
+
+    /// The names of the functions resolved for `version`.
+    pub fn symbols(version: FmiVersion) -> &'static [&'static str] {
+        match version {
+            FmiVersion::Fmi2 => Functions::SYMBOLS,
+            FmiVersion::Fmi3 => Functions3::SYMBOLS,
+        }
+    }
+}
+
+/// An opened FMU shared library with its functions resolved.
 pub struct Library {
     /// The resolved functions (pointers into `_library`).
-    pub functions: Functions,
+    pub api: Api,
     /// Where the library was loaded from.
     pub path: PathBuf,
     // Declared last: dropped (unloaded) after nothing can use the pointers any more.
@@ -116,9 +195,9 @@ pub struct Library {
 }
 
 impl Library {
-    /// Opens the shared library at `path` and resolves every FMI 2.0 co-simulation function; a
-    /// missing one is an error naming it.
-    pub fn load(path: &Path) -> Result<Library, FmiError> {
+    /// Opens the shared library at `path` and resolves the co-simulation functions of `version`
+    /// ([`Functions`], [`Functions3`]); a missing one is an error naming it.
+    pub fn load(path: &Path, version: FmiVersion) -> Result<Library, FmiError> {
         if !path.is_file() {
             return Err(FmiError::Library {
                 path: path.to_path_buf(),
@@ -131,9 +210,12 @@ impl Library {
             path: path.to_path_buf(),
             reason: e.to_string(),
         })?;
-        let functions = Functions::resolve(&library, path)?;
+        let api = match version {
+            FmiVersion::Fmi2 => Api::Fmi2(Box::new(Functions::resolve(&library, path)?)),
+            FmiVersion::Fmi3 => Api::Fmi3(Box::new(Functions3::resolve(&library, path)?)),
+        };
         Ok(Library {
-            functions,
+            api,
             path: path.to_path_buf(),
             _library: library,
         })

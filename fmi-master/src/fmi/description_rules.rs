@@ -1,5 +1,6 @@
-//! Rules of FMI 2.0 (section 2.2) that a parsed model description must follow and that no single
-//! element shows: value references and their aliases, ModelStructure indices, finite values.
+//! Rules of FMI 2.0 (section 2.2) and FMI 3.0 (section 2.4) that a parsed model description must
+//! follow and that no single element shows: value references and their aliases, ModelStructure
+//! indices, finite values.
 //!
 //! Aliases: FMI 2.0 lets variables of one base type (Real, Integer/Enumeration, Boolean, String)
 //! share a value reference when they always have the same value. Such a set may contain at most
@@ -7,15 +8,21 @@
 //! modelica/fmi-standard issue 436); an output in the set of an input or a parameter would only
 //! echo what the importer set, so that pair is refused; the independent variable has no aliases.
 //! Outputs, locals and calculated parameters may alias each other freely, as Modelica tools do.
+//!
+//! FMI 3.0 has no shared value references: another name for a variable is an `<Alias>` element
+//! inside it, so every value reference names one variable. Its `<ModelStructure>` refers to
+//! variables by value reference, checked while it is read (`model_description::fmi3`).
 
 use super::model_description::{Causality, ModelDescription, ScalarVariable, Unknown, Value};
 
 /// Most violations listed in one error; the rest are counted.
 pub const MAX_REPORTED_VIOLATIONS: usize = 20;
 
-fn causality_name(causality: Causality) -> &'static str {
+/// The causality as the standard spells it.
+pub(crate) fn causality_name(causality: Causality) -> &'static str {
     match causality {
         Causality::Parameter => "parameter",
+        Causality::StructuralParameter => "structuralParameter",
         Causality::CalculatedParameter => "calculatedParameter",
         Causality::Input => "input",
         Causality::Output => "output",
@@ -157,13 +164,43 @@ fn structure(md: &ModelDescription, problems: &mut Vec<String>) {
     }
 }
 
+fn unique_value_references(md: &ModelDescription, problems: &mut Vec<String>) {
+    let mut order: Vec<&ScalarVariable> = md.variables.iter().collect();
+    order.sort_by_key(|v| (v.value_reference, v.line));
+    let mut shared: Vec<&[&ScalarVariable]> = order
+        .chunk_by(|a, b| a.value_reference == b.value_reference)
+        .filter(|set| set.len() > 1)
+        .collect();
+    shared.sort_by_key(|set| set[0].line);
+    for set in shared {
+        problems.push(format!(
+            "variables `{}` ({}) and `{}` ({}) share value reference {}: FMI 3.0 value references are unique (another name for a variable is an <Alias>)",
+            set[0].name,
+            causality_name(set[0].causality),
+            set[1].name,
+            causality_name(set[1].causality),
+            set[0].value_reference
+        ));
+    }
+}
+
 /// Every violation of the rules above in `md`, one line each naming the variable (or the
 /// element and its line); at most [`MAX_REPORTED_VIOLATIONS`], then a count of the rest.
-pub(crate) fn violations(md: &ModelDescription) -> Vec<String> {
+/// `fmi3_structure` is `Some` for a description in FMI 3.0's layout, with the violations found
+/// while its `<ModelStructure>` was read.
+pub(crate) fn violations(
+    md: &ModelDescription,
+    fmi3_structure: Option<Vec<String>>,
+) -> Vec<String> {
     let mut problems = Vec::new();
     finite_values(md, &mut problems);
-    aliases(md, &mut problems);
-    structure(md, &mut problems);
+    if let Some(found_while_reading) = fmi3_structure {
+        unique_value_references(md, &mut problems);
+        problems.extend(found_while_reading);
+    } else {
+        aliases(md, &mut problems);
+        structure(md, &mut problems);
+    }
     if problems.len() > MAX_REPORTED_VIOLATIONS {
         let more = problems.len() - MAX_REPORTED_VIOLATIONS;
         problems.truncate(MAX_REPORTED_VIOLATIONS);
@@ -195,7 +232,7 @@ mod tests {
 
     fn problems(text: &str) -> Vec<String> {
         match ModelDescription::parse(text, "m.xml") {
-            Err(FmiError::InvalidDescription { file, problems }) => {
+            Err(FmiError::InvalidDescription { file, problems, .. }) => {
                 assert_eq!(file, "m.xml");
                 problems
             }

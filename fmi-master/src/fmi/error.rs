@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use super::Status;
+use super::{FmiVersion, Status};
 
 /// Everything that can go wrong while loading or driving an FMU.
 #[derive(Debug, thiserror::Error)]
@@ -94,12 +94,14 @@ pub enum FmiError {
         /// Which bound, and by what.
         message: String,
     },
-    /// The description is well formed but breaks rules of the FMI 2.0 standard (value
+    /// The description is well formed but breaks rules of its standard, FMI 2.0 or 3.0 (value
     /// references, ModelStructure indices, start values); every violation found is listed.
-    #[error("{file}: {} against FMI 2.0:\n{}", plural(problems.len()), problems.join(";\n"))]
+    #[error("{file}: {} against {standard}:\n{}", plural(problems.len()), problems.join(";\n"))]
     InvalidDescription {
         /// The XML file.
         file: String,
+        /// The standard broken: `FMI 2.0` or `FMI 3.0`.
+        standard: &'static str,
         /// One line per violation, naming the variable or element.
         problems: Vec<String>,
     },
@@ -134,11 +136,13 @@ pub enum FmiError {
         /// The dynamic loader's reason.
         reason: String,
     },
-    /// The shared library lacks a function every FMI 2.0 co-simulation FMU must export.
-    #[error("{path}: the binary does not export the FMI 2.0 function `{symbol}`")]
+    /// The shared library lacks a function every co-simulation FMU of its standard must export.
+    #[error("{path}: the binary does not export the {standard} function `{symbol}`")]
     MissingSymbol {
         /// The shared library.
         path: PathBuf,
+        /// `FMI 2.0` or `FMI 3.0`.
+        standard: &'static str,
         /// The missing function.
         symbol: String,
     },
@@ -162,16 +166,19 @@ pub enum FmiError {
         /// The type the call needs.
         expected: String,
     },
-    /// `fmi2Instantiate` returned NULL.
-    #[error("{instance}: fmi2Instantiate failed{reason}")]
+    /// `fmi2Instantiate` / `fmi3InstantiateCoSimulation` returned NULL.
+    #[error("{instance}: {function} failed{reason}")]
     InstantiateFailed {
         /// The instance name.
         instance: String,
+        /// The function called.
+        function: &'static str,
         /// ": <last logged message>" or empty.
         reason: String,
     },
-    /// An FMI function returned fmi2Error, fmi2Fatal (or another status the caller cannot accept).
-    #[error("{instance}: {function} returned {status}{reason}")]
+    /// An FMI function returned fmi2Error, fmi2Fatal (or another status the caller cannot accept;
+    /// the status is named in the function's standard: `fmi3Error` for an `fmi3` function).
+    #[error("{instance}: {function} returned {}{reason}", status_of(function, *status))]
     Call {
         /// The instance name.
         instance: String,
@@ -190,6 +197,15 @@ pub enum FmiError {
         /// Why, and what is supported.
         message: String,
     },
+}
+
+fn status_of(function: &str, status: Status) -> &'static str {
+    let version = if function.starts_with("fmi3") {
+        FmiVersion::Fmi3
+    } else {
+        FmiVersion::Fmi2
+    };
+    status.name_in(version)
 }
 
 fn plural(count: usize) -> String {

@@ -1,27 +1,41 @@
-//! A loaded FMU: its extracted folder, its model description and its opened binary.
+//! A loaded FMU (FMI 2.0 or 3.0 co-simulation): its extracted folder, its model description and
+//! its opened binary.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use super::archive::Archive;
-use super::binary::Library;
+use super::binary::{Api, Library};
 use super::limits::MAX_MODEL_DESCRIPTION_BYTES;
 use super::model_description::{CoSimulation, ModelDescription};
-use super::{FmiError, loading};
+use super::{FmiError, FmiVersion, loading};
 
-/// The platform folder this master loads binaries from.
+/// The platform folder this master loads FMI 2.0 binaries from.
 pub const PLATFORM: &str = "linux64";
+
+/// The platform folder this master loads FMI 3.0 binaries from (FMI 3.0's platform tuple).
+pub const PLATFORM3: &str = "x86_64-linux";
+
+/// The platform folder under `binaries/` for an FMU of `version`.
+pub fn platform(version: FmiVersion) -> &'static str {
+    match version {
+        FmiVersion::Fmi2 => PLATFORM,
+        FmiVersion::Fmi3 => PLATFORM3,
+    }
+}
 
 pub(crate) struct FmuInner {
     pub(crate) description: ModelDescription,
     pub(crate) library: Library,
     pub(crate) path: PathBuf,
     pub(crate) resource_uri: String,
+    /// What instantiation is given: the URI for FMI 2.0, the plain path for FMI 3.0.
+    pub(crate) resource_location: String,
     // Dropped last: the library (above) is unloaded before its files are removed.
     _folder: Option<tempfile::TempDir>,
 }
 
-/// An FMI 2.0 co-simulation FMU, ready to be instantiated. Cheap to clone (shared); the extracted
+/// An FMI 2.0 or 3.0 co-simulation FMU, ready to be instantiated. Cheap to clone (shared); the extracted
 /// files and the library stay alive as long as the FMU or any of its instances does.
 #[derive(Clone)]
 pub struct Fmu {
@@ -112,9 +126,11 @@ fn read_unpacked_description(root: &Path) -> Result<ModelDescription, FmiError> 
 impl Fmu {
     /// Loads an FMU from a `.fmu` archive, or from a folder with the FMU layout (an unpacked
     /// FMU). An archive is checked entry by entry, its modelDescription.xml read and checked, and
-    /// only then extracted into a private temporary folder. The description must be FMI 2.0
-    /// co-simulation; the binary `binaries/linux64/<modelIdentifier>.so` must lie inside the FMU
-    /// (symbolic links resolved) and is opened with every FMI 2.0 function resolved.
+    /// only then extracted into a private temporary folder. The description must be FMI 2.0 or
+    /// 3.0 co-simulation; the binary `binaries/linux64/<modelIdentifier>.so` (FMI 3.0:
+    /// `binaries/x86_64-linux/`) must lie inside the FMU (symbolic links resolved) and is opened
+    /// with the standard's functions resolved ([`binary::Functions`](super::binary::Functions),
+    /// [`binary::Functions3`](super::binary::Functions3)).
     pub fn load(path: &Path) -> Result<Fmu, FmiError> {
         let metadata = std::fs::metadata(path).map_err(|source| FmiError::Io {
             path: path.to_path_buf(),
@@ -130,17 +146,27 @@ impl Fmu {
             let root = folder.path().to_path_buf();
             (description, Some(folder), root)
         };
-        let co_simulation = Self::check_supported(&description, path)?;
-        let binary = loading::binary_path(&root, &co_simulation.model_identifier, path)?;
-        let library = Library::load(&binary)?;
-        let resources = root.join("resources");
+        let (version, co_simulation) = Self::check_supported(&description, path)?;
+        let binary = loading::binary_path(&root, &co_simulation.model_identifier, version, path)?;
+        let library = Library::load(&binary, version)?;
+        // Absolute, as FMI 3.0's resourcePath must be (an unpacked FMU may be named relatively).
+        let resources =
+            std::path::absolute(root.join("resources")).map_err(|error| FmiError::Io {
+                path: root.clone(),
+                error,
+            })?;
         let resource_uri = format!("{}/", file_uri(&resources));
+        let resource_location = match version {
+            FmiVersion::Fmi2 => resource_uri.clone(),
+            FmiVersion::Fmi3 => format!("{}/", resources.display()),
+        };
         Ok(Fmu {
             inner: Arc::new(FmuInner {
                 description,
                 library,
                 path: path.to_path_buf(),
                 resource_uri,
+                resource_location,
                 _folder: folder,
             }),
         })
@@ -149,25 +175,24 @@ impl Fmu {
     fn check_supported<'a>(
         description: &'a ModelDescription,
         path: &Path,
-    ) -> Result<&'a CoSimulation, FmiError> {
-        if description.fmi_version != "2.0" {
-            return Err(FmiError::Unsupported {
-                path: path.to_path_buf(),
-                message: format!(
-                    "fmiVersion \"{}\" is not supported (allowed: 2.0)",
-                    description.fmi_version
-                ),
-            });
-        }
-        description
-            .co_simulation
-            .as_ref()
-            .ok_or_else(|| FmiError::Unsupported {
-                path: path.to_path_buf(),
-                message:
-                    "the FMU has no <CoSimulation> interface (model exchange is not supported)"
-                        .into(),
-            })
+    ) -> Result<(FmiVersion, &'a CoSimulation), FmiError> {
+        let version = description.version;
+        let co_simulation =
+            description
+                .co_simulation
+                .as_ref()
+                .ok_or_else(|| FmiError::Unsupported {
+                    path: path.to_path_buf(),
+                    message:
+                        "the FMU has no <CoSimulation> interface (model exchange is not supported)"
+                            .into(),
+                })?;
+        Ok((version, co_simulation))
+    }
+
+    /// The standard the FMU follows (FMI 2.0 or 3.0).
+    pub fn fmi_version(&self) -> FmiVersion {
+        self.inner.library.api.version()
     }
 
     /// Reads, parses and checks the model description of an archive or unpacked FMU, without
@@ -198,15 +223,26 @@ impl Fmu {
         &self.inner.path
     }
 
-    /// The `fmuResourceLocation` URI passed to fmi2Instantiate (ends in `/`).
+    /// The `file:` URI of the FMU's resources folder (ends in `/`): FMI 2.0's
+    /// `fmuResourceLocation`.
     pub fn resource_uri(&self) -> &str {
         &self.inner.resource_uri
     }
 
-    /// What `fmi2GetVersion` reports (should be "2.0").
+    /// What instantiation is given as the resources folder: the URI for FMI 2.0, the plain path
+    /// ending in `/` (FMI 3.0's `resourcePath`) for FMI 3.0.
+    pub fn resource_location(&self) -> &str {
+        &self.inner.resource_location
+    }
+
+    /// What `fmi2GetVersion` / `fmi3GetVersion` reports (should be "2.0" / "3.0").
     pub fn version(&self) -> String {
+        let get_version = match &self.inner.library.api {
+            Api::Fmi2(f) => f.get_version,
+            Api::Fmi3(f) => f.get_version,
+        };
         // SAFETY: a resolved FMI function without arguments returning a static string.
-        let pointer = unsafe { (self.inner.library.functions.get_version)() };
+        let pointer = unsafe { get_version() };
         if pointer.is_null() {
             return String::new();
         }
@@ -216,10 +252,14 @@ impl Fmu {
             .into_owned()
     }
 
-    /// What `fmi2GetTypesPlatform` reports (should be "default").
+    /// What `fmi2GetTypesPlatform` reports (should be "default"); empty for FMI 3.0, which has
+    /// no such function.
     pub fn types_platform(&self) -> String {
+        let Api::Fmi2(functions) = &self.inner.library.api else {
+            return String::new();
+        };
         // SAFETY: as for `version`.
-        let pointer = unsafe { (self.inner.library.functions.get_types_platform)() };
+        let pointer = unsafe { (functions.get_types_platform)() };
         if pointer.is_null() {
             return String::new();
         }

@@ -1,17 +1,23 @@
-//! A safe handle on one FMI 2.0 co-simulation instance.
+//! A safe handle on one FMI 2.0 or FMI 3.0 co-simulation instance: the same calls for both, each
+//! made through the functions of the FMU's standard.
 //!
-//! Every call checks the FMU's status: fmi2OK and fmi2Warning are success (`Ok(status)`),
-//! fmi2Discard is returned as a status where it is meaningful ([`Instance::do_step`]) and an error
-//! elsewhere, fmi2Error / fmi2Fatal are [`FmiError::Call`] with the FMU's last logged message.
-//! The instance is freed (with any saved states) on drop.
+//! Every call checks the FMU's status: OK and Warning are success (`Ok(status)`), Discard is
+//! returned as a status where it is meaningful ([`Instance::do_step`], [`Instance::step`]) and an
+//! error elsewhere, Error / Fatal are [`FmiError::Call`] with the FMU's last logged message. The
+//! instance is freed (with any saved states) on drop.
+//!
+//! FMI 3.0 has no fmi2SetupExperiment: [`Instance::setup_experiment`] keeps the tolerance and
+//! times, and [`Instance::enter_initialization_mode`] passes them to fmi3EnterInitializationMode.
+//! FMI 3.0 instances are made without event mode and without early return allowed; an early
+//! return all the same is reported by [`Instance::step`].
 
 use std::ffi::{CStr, CString, c_char, c_int};
 use std::sync::Arc;
 
-use super::binary::{CallbackFunctions, Component, FmuStatePtr, Functions, ValueReference};
+use super::binary::{Api, CallbackFunctions, Component, FmuStatePtr, ValueReference};
 use super::logger::{self, LogEnvironment, LogMessage, LogSink};
 use super::model_description::{ModelDescription, ScalarVariable, Value, VariableType};
-use super::{FmiError, Fmu, FmuInner, Status};
+use super::{FmiError, FmiVersion, Fmu, FmuInner, Status};
 
 /// A state saved by [`Instance::get_state`]; only valid with the instance that made it.
 #[derive(Debug)]
@@ -20,17 +26,54 @@ pub struct FmuState {
     owner: usize,
 }
 
-/// One instance of an FMU (fmi2Instantiate with fmuType = fmi2CoSimulation).
+/// What one fmi2DoStep / fmi3DoStep returned.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepReport {
+    /// The status of the call.
+    pub status: Status,
+    /// FMI 3.0 `earlyReturn`: the FMU stopped before the end of the step (always false for
+    /// FMI 2.0).
+    pub early_return: bool,
+    /// FMI 3.0 `terminateSimulation`: the FMU asks the importer to end the simulation (always
+    /// false for FMI 2.0).
+    pub terminate_simulation: bool,
+    /// FMI 3.0 `eventHandlingNeeded` (meaningless without event mode, which this master does not
+    /// use; always false for FMI 2.0).
+    pub event_handling_needed: bool,
+    /// FMI 3.0 `lastSuccessfulTime` (s): how far the FMU got. For FMI 2.0, the end of the step
+    /// when it succeeded, else `None` (FMI 2.0 says it only through fmi2GetRealStatus).
+    pub last_successful_time: Option<f64>,
+}
+
+impl StepReport {
+    /// True if the FMU completed the whole step and asks for nothing: status OK or Warning, no
+    /// early return, no request to terminate.
+    pub fn is_complete(&self) -> bool {
+        self.status.is_success() && !self.early_return && !self.terminate_simulation
+    }
+}
+
+/// Tolerance and times kept for fmi3EnterInitializationMode.
+#[derive(Debug, Clone, Copy, Default)]
+struct ExperimentSetup {
+    tolerance: Option<f64>,
+    start_time: f64,
+    stop_time: Option<f64>,
+}
+
+/// One instance of an FMU (fmi2Instantiate with fmuType = fmi2CoSimulation, or
+/// fmi3InstantiateCoSimulation).
 ///
-/// `Send`: FMI 2.0 allows an instance to be called from any thread, one call at a time, which
-/// `&mut self` guarantees.
+/// `Send`: FMI 2.0 and 3.0 allow an instance to be called from any thread, one call at a time,
+/// which `&mut self` guarantees.
 pub struct Instance {
     component: Component,
     name: String,
     fmu: Arc<FmuInner>,
     environment: Box<LogEnvironment>,
-    _callbacks: Box<CallbackFunctions>,
+    _callbacks: Option<Box<CallbackFunctions>>,
     live_states: Vec<FmuStatePtr>,
+    setup: ExperimentSetup,
 }
 
 // SAFETY: see the type's documentation; the raw pointers are owned by this value alone.
@@ -56,7 +99,7 @@ fn c_string(text: &str, what: &str) -> Result<CString, FmiError> {
 
 impl Fmu {
     /// Instantiates the FMU for co-simulation as `name`; the FMU's log messages go to `sink`.
-    /// `logging_on` is passed as fmi2Instantiate's loggingOn.
+    /// `logging_on` is passed as the instantiation's loggingOn.
     pub fn instantiate(
         &self,
         name: &str,
@@ -65,29 +108,58 @@ impl Fmu {
     ) -> Result<Instance, FmiError> {
         let description = &self.inner.description;
         let instance_name = c_string(name, "instance name")?;
-        let guid = c_string(&description.guid, "guid")?;
-        let resources = c_string(&self.inner.resource_uri, "resource location")?;
-        let environment = LogEnvironment::new(sink);
-        let (allocate, free) = logger::memory_functions();
-        let callbacks = Box::new(CallbackFunctions {
-            logger: Some(logger::logger_function()),
-            allocate_memory: Some(allocate),
-            free_memory: Some(free),
-            step_finished: None,
-            component_environment: &*environment as *const LogEnvironment as *mut _,
-        });
-        // SAFETY: all strings are NUL-terminated and live across the call; the callbacks and
-        // their environment are boxed and outlive the instance (freed after fmi2FreeInstance).
-        let component = unsafe {
-            (self.inner.library.functions.instantiate)(
-                instance_name.as_ptr(),
-                1, // fmi2CoSimulation
-                guid.as_ptr(),
-                resources.as_ptr(),
-                &*callbacks,
-                0,
-                c_int::from(logging_on),
-            )
+        let token = c_string(&description.guid, "guid")?;
+        let resources = c_string(&self.inner.resource_location, "resource location")?;
+        let environment = LogEnvironment::new(sink, name);
+        let environment_pointer = &*environment as *const LogEnvironment as *mut _;
+        let (component, callbacks) = match &self.inner.library.api {
+            Api::Fmi2(functions) => {
+                let (allocate, free) = logger::memory_functions();
+                let callbacks = Box::new(CallbackFunctions {
+                    logger: Some(logger::logger_function()),
+                    allocate_memory: Some(allocate),
+                    free_memory: Some(free),
+                    step_finished: None,
+                    component_environment: environment_pointer,
+                });
+                // SAFETY: all strings are NUL-terminated and live across the call; the callbacks
+                // and their environment are boxed and outlive the instance (freed after
+                // fmi2FreeInstance).
+                let component = unsafe {
+                    (functions.instantiate)(
+                        instance_name.as_ptr(),
+                        1, // fmi2CoSimulation
+                        token.as_ptr(),
+                        resources.as_ptr(),
+                        &*callbacks,
+                        0,
+                        c_int::from(logging_on),
+                    )
+                };
+                (component, Some(callbacks))
+            }
+            Api::Fmi3(functions) => {
+                // SAFETY: as above; no intermediate variables (NULL, 0) and no intermediate
+                // update callback; the environment outlives the instance (freed after
+                // fmi3FreeInstance).
+                let component = unsafe {
+                    (functions.instantiate_co_simulation)(
+                        instance_name.as_ptr(),
+                        token.as_ptr(),
+                        resources.as_ptr(),
+                        false, // visible
+                        logging_on,
+                        false, // eventModeUsed
+                        false, // earlyReturnAllowed
+                        std::ptr::null(),
+                        0,
+                        environment_pointer,
+                        Some(logger::log_message3_function()),
+                        None,
+                    )
+                };
+                (component, None)
+            }
         };
         if component.is_null() {
             let reason = environment
@@ -96,6 +168,10 @@ impl Fmu {
                 .unwrap_or_default();
             return Err(FmiError::InstantiateFailed {
                 instance: name.to_string(),
+                function: match self.fmi_version() {
+                    FmiVersion::Fmi2 => "fmi2Instantiate",
+                    FmiVersion::Fmi3 => "fmi3InstantiateCoSimulation",
+                },
                 reason,
             });
         }
@@ -106,13 +182,28 @@ impl Fmu {
             environment,
             _callbacks: callbacks,
             live_states: Vec::new(),
+            setup: ExperimentSetup::default(),
         })
     }
 }
 
+/// Calls the FMI 2.0 or 3.0 function of the instance's standard: `call!(self, f => fmi2 call,
+/// f => fmi3 call)` with the function's name for each, returning `(name, raw status)`.
+macro_rules! call {
+    ($self:ident, $name2:literal, $f2:ident => $call2:expr, $name3:literal, $f3:ident => $call3:expr) => {
+        match &$self.fmu.library.api {
+            // SAFETY (both arms): the component is valid while `self` is; the caller's
+            // arguments satisfy the function's contract (stated at each use).
+            Api::Fmi2($f2) => ($name2, unsafe { $call2 }),
+            Api::Fmi3($f3) => ($name3, unsafe { $call3 }),
+        }
+    };
+}
+
 impl Instance {
-    fn functions(&self) -> &Functions {
-        &self.fmu.library.functions
+    /// The standard of the instance's FMU.
+    pub fn fmi_version(&self) -> FmiVersion {
+        self.fmu.library.api.version()
     }
 
     /// The instance name given at instantiation.
@@ -130,8 +221,15 @@ impl Instance {
         self.environment.last_message()
     }
 
-    fn check(&self, function: &'static str, raw: c_int) -> Result<Status, FmiError> {
-        let status = Status::from_raw(raw);
+    fn status_of(&self, raw: c_int) -> Status {
+        match self.fmi_version() {
+            FmiVersion::Fmi2 => Status::from_raw(raw),
+            FmiVersion::Fmi3 => Status::from_raw3(raw),
+        }
+    }
+
+    fn check(&self, (function, raw): (&'static str, c_int)) -> Result<Status, FmiError> {
+        let status = self.status_of(raw);
         if status.is_success() {
             Ok(status)
         } else {
@@ -153,15 +251,25 @@ impl Instance {
     }
 
     /// fmi2SetupExperiment: optional relative tolerance, start time (s), optional stop time (s).
+    /// For FMI 3.0 the values are kept and passed by [`Instance::enter_initialization_mode`]
+    /// (always `Ok(Status::Ok)`).
     pub fn setup_experiment(
         &mut self,
         tolerance: Option<f64>,
         start_time: f64,
         stop_time: Option<f64>,
     ) -> Result<Status, FmiError> {
+        let Api::Fmi2(functions) = &self.fmu.library.api else {
+            self.setup = ExperimentSetup {
+                tolerance,
+                start_time,
+                stop_time,
+            };
+            return Ok(Status::Ok);
+        };
         // SAFETY: valid component, plain values.
         let raw = unsafe {
-            (self.functions().setup_experiment)(
+            (functions.setup_experiment)(
                 self.component,
                 c_int::from(tolerance.is_some()),
                 tolerance.unwrap_or(0.0),
@@ -170,117 +278,187 @@ impl Instance {
                 stop_time.unwrap_or(0.0),
             )
         };
-        self.check("fmi2SetupExperiment", raw)
+        self.check(("fmi2SetupExperiment", raw))
     }
 
-    /// fmi2EnterInitializationMode.
+    /// fmi2EnterInitializationMode, or fmi3EnterInitializationMode with the tolerance and times
+    /// of [`Instance::setup_experiment`] (start 0 s, no tolerance, no stop time if it was not
+    /// called).
     pub fn enter_initialization_mode(&mut self) -> Result<Status, FmiError> {
-        // SAFETY: valid component.
-        let raw = unsafe { (self.functions().enter_initialization_mode)(self.component) };
-        self.check("fmi2EnterInitializationMode", raw)
+        let c = self.component;
+        let s = self.setup;
+        // fmi2: valid component. fmi3: valid component, plain values.
+        let result = call!(self,
+        "fmi2EnterInitializationMode", f => (f.enter_initialization_mode)(c),
+        "fmi3EnterInitializationMode", f => (f.enter_initialization_mode)(
+            c,
+            s.tolerance.is_some(),
+            s.tolerance.unwrap_or(0.0),
+            s.start_time,
+            s.stop_time.is_some(),
+            s.stop_time.unwrap_or(0.0),
+        ));
+        self.check(result)
     }
 
-    /// fmi2ExitInitializationMode.
+    /// fmi2ExitInitializationMode / fmi3ExitInitializationMode.
     pub fn exit_initialization_mode(&mut self) -> Result<Status, FmiError> {
-        // SAFETY: valid component.
-        let raw = unsafe { (self.functions().exit_initialization_mode)(self.component) };
-        self.check("fmi2ExitInitializationMode", raw)
+        let c = self.component;
+        // Valid component.
+        let result = call!(self,
+            "fmi2ExitInitializationMode", f => (f.exit_initialization_mode)(c),
+            "fmi3ExitInitializationMode", f => (f.exit_initialization_mode)(c));
+        self.check(result)
     }
 
-    /// fmi2Terminate.
+    /// fmi2Terminate / fmi3Terminate.
     pub fn terminate(&mut self) -> Result<Status, FmiError> {
-        // SAFETY: valid component.
-        let raw = unsafe { (self.functions().terminate)(self.component) };
-        self.check("fmi2Terminate", raw)
+        let c = self.component;
+        // Valid component.
+        let result = call!(self,
+            "fmi2Terminate", f => (f.terminate)(c),
+            "fmi3Terminate", f => (f.terminate)(c));
+        self.check(result)
     }
 
-    /// fmi2Reset: back to the instantiated state.
+    /// fmi2Reset / fmi3Reset: back to the instantiated state.
     pub fn reset(&mut self) -> Result<Status, FmiError> {
-        // SAFETY: valid component.
-        let raw = unsafe { (self.functions().reset)(self.component) };
-        self.check("fmi2Reset", raw)
+        let c = self.component;
+        // Valid component.
+        let result = call!(self,
+            "fmi2Reset", f => (f.reset)(c),
+            "fmi3Reset", f => (f.reset)(c));
+        self.check(result)
     }
 
-    /// fmi2DoStep from `current_time` (s) over `step` (s). Returns the FMU's status as is
-    /// (Discard, Error and Fatal included); see [`Instance::last_message`] for its reason.
+    /// The step from `current_time` (s) over `step` (s): fmi2DoStep, or fmi3DoStep with what it
+    /// reports besides its status. Returns the FMU's answer as is (Discard, Error and Fatal
+    /// included); see [`Instance::last_message`] for its reason.
+    pub fn step(&mut self, current_time: f64, step: f64, no_set_state_prior: bool) -> StepReport {
+        match &self.fmu.library.api {
+            Api::Fmi2(f) => {
+                // SAFETY: valid component, plain values.
+                let raw = unsafe {
+                    (f.do_step)(
+                        self.component,
+                        current_time,
+                        step,
+                        c_int::from(no_set_state_prior),
+                    )
+                };
+                let status = Status::from_raw(raw);
+                StepReport {
+                    status,
+                    early_return: false,
+                    terminate_simulation: false,
+                    event_handling_needed: false,
+                    last_successful_time: status.is_success().then_some(current_time + step),
+                }
+            }
+            Api::Fmi3(f) => {
+                let mut event_handling_needed = false;
+                let mut terminate_simulation = false;
+                let mut early_return = false;
+                let mut last_successful_time = f64::NAN;
+                // SAFETY: valid component, plain values, four output locations on the stack.
+                let raw = unsafe {
+                    (f.do_step)(
+                        self.component,
+                        current_time,
+                        step,
+                        no_set_state_prior,
+                        &mut event_handling_needed,
+                        &mut terminate_simulation,
+                        &mut early_return,
+                        &mut last_successful_time,
+                    )
+                };
+                StepReport {
+                    status: Status::from_raw3(raw),
+                    early_return,
+                    terminate_simulation,
+                    event_handling_needed,
+                    last_successful_time: Some(last_successful_time),
+                }
+            }
+        }
+    }
+
+    /// The status of [`Instance::step`] alone (what fmi2DoStep returns; for FMI 3.0 the
+    /// early-return and termination flags are dropped: use `step` to see them).
     pub fn do_step(&mut self, current_time: f64, step: f64, no_set_state_prior: bool) -> Status {
-        // SAFETY: valid component, plain values.
-        let raw = unsafe {
-            (self.functions().do_step)(
-                self.component,
-                current_time,
-                step,
-                c_int::from(no_set_state_prior),
-            )
-        };
-        Status::from_raw(raw)
+        self.step(current_time, step, no_set_state_prior).status
     }
 
-    /// fmi2SetReal: `values[i]` to `references[i]`.
+    /// fmi2SetReal / fmi3SetFloat64: `values[i]` to `references[i]`.
     pub fn set_real(&mut self, references: &[u32], values: &[f64]) -> Result<Status, FmiError> {
         assert_eq!(references.len(), values.len(), "one value per reference");
-        // SAFETY: both arrays have `references.len()` elements.
-        let raw = unsafe {
-            (self.functions().set_real)(
-                self.component,
-                references.as_ptr() as *const ValueReference,
-                references.len(),
-                values.as_ptr(),
-            )
-        };
-        self.check("fmi2SetReal", raw)
+        let (c, n, r, v) = (
+            self.component,
+            references.len(),
+            references.as_ptr(),
+            values.as_ptr(),
+        );
+        // Both arrays have `n` elements.
+        let result = call!(self,
+            "fmi2SetReal", f => (f.set_real)(c, r as *const ValueReference, n, v),
+            "fmi3SetFloat64", f => (f.set_float64)(c, r as *const ValueReference, n, v, n));
+        self.check(result)
     }
 
-    /// fmi2GetReal into `values`.
+    /// fmi2GetReal / fmi3GetFloat64 into `values`.
     pub fn get_real(&mut self, references: &[u32], values: &mut [f64]) -> Result<Status, FmiError> {
         assert_eq!(references.len(), values.len(), "one value per reference");
-        // SAFETY: both arrays have `references.len()` elements.
-        let raw = unsafe {
-            (self.functions().get_real)(
-                self.component,
-                references.as_ptr() as *const ValueReference,
-                references.len(),
-                values.as_mut_ptr(),
-            )
-        };
-        self.check("fmi2GetReal", raw)
+        let (c, n, r, v) = (
+            self.component,
+            references.len(),
+            references.as_ptr(),
+            values.as_mut_ptr(),
+        );
+        // Both arrays have `n` elements.
+        let result = call!(self,
+            "fmi2GetReal", f => (f.get_real)(c, r as *const ValueReference, n, v),
+            "fmi3GetFloat64", f => (f.get_float64)(c, r as *const ValueReference, n, v, n));
+        self.check(result)
     }
 
-    /// fmi2SetInteger.
+    /// fmi2SetInteger / fmi3SetInt32.
     pub fn set_integer(&mut self, references: &[u32], values: &[i32]) -> Result<Status, FmiError> {
         assert_eq!(references.len(), values.len(), "one value per reference");
-        // SAFETY: both arrays have `references.len()` elements.
-        let raw = unsafe {
-            (self.functions().set_integer)(
-                self.component,
-                references.as_ptr() as *const ValueReference,
-                references.len(),
-                values.as_ptr(),
-            )
-        };
-        self.check("fmi2SetInteger", raw)
+        let (c, n, r, v) = (
+            self.component,
+            references.len(),
+            references.as_ptr(),
+            values.as_ptr(),
+        );
+        // Both arrays have `n` elements.
+        let result = call!(self,
+            "fmi2SetInteger", f => (f.set_integer)(c, r as *const ValueReference, n, v),
+            "fmi3SetInt32", f => (f.set_int32)(c, r as *const ValueReference, n, v, n));
+        self.check(result)
     }
 
-    /// fmi2GetInteger into `values`.
+    /// fmi2GetInteger / fmi3GetInt32 into `values`.
     pub fn get_integer(
         &mut self,
         references: &[u32],
         values: &mut [i32],
     ) -> Result<Status, FmiError> {
         assert_eq!(references.len(), values.len(), "one value per reference");
-        // SAFETY: both arrays have `references.len()` elements.
-        let raw = unsafe {
-            (self.functions().get_integer)(
-                self.component,
-                references.as_ptr() as *const ValueReference,
-                references.len(),
-                values.as_mut_ptr(),
-            )
-        };
-        self.check("fmi2GetInteger", raw)
+        let (c, n, r, v) = (
+            self.component,
+            references.len(),
+            references.as_ptr(),
+            values.as_mut_ptr(),
+        );
+        // Both arrays have `n` elements.
+        let result = call!(self,
+            "fmi2GetInteger", f => (f.get_integer)(c, r as *const ValueReference, n, v),
+            "fmi3GetInt32", f => (f.get_int32)(c, r as *const ValueReference, n, v, n));
+        self.check(result)
     }
 
-    /// fmi2SetBoolean (converted in chunks on the stack: no allocation).
+    /// fmi2SetBoolean / fmi3SetBoolean (converted in chunks on the stack: no allocation).
     pub fn set_boolean(&mut self, references: &[u32], values: &[bool]) -> Result<Status, FmiError> {
         assert_eq!(references.len(), values.len(), "one value per reference");
         let mut worst = Status::Ok;
@@ -289,21 +467,22 @@ impl Instance {
             for (b, v) in buffer.iter_mut().zip(vals) {
                 *b = c_int::from(*v);
             }
-            // SAFETY: `refs.len()` elements in both arrays.
-            let raw = unsafe {
-                (self.functions().set_boolean)(
-                    self.component,
-                    refs.as_ptr() as *const ValueReference,
-                    refs.len(),
-                    buffer.as_ptr(),
-                )
-            };
-            worst = worst.max(self.check("fmi2SetBoolean", raw)?);
+            let (c, n, r) = (
+                self.component,
+                refs.len(),
+                refs.as_ptr() as *const ValueReference,
+            );
+            // `n` elements in every array (an fmi3Boolean is a C `bool`, as a Rust `bool` is).
+            let result = call!(self,
+                "fmi2SetBoolean", f => (f.set_boolean)(c, r, n, buffer.as_ptr()),
+                "fmi3SetBoolean", f => (f.set_boolean)(c, r, n, vals.as_ptr(), n));
+            worst = worst.max(self.check(result)?);
         }
         Ok(worst)
     }
 
-    /// fmi2GetBoolean into `values` (converted in chunks on the stack: no allocation).
+    /// fmi2GetBoolean / fmi3GetBoolean into `values` (converted in chunks on the stack: no
+    /// allocation).
     pub fn get_boolean(
         &mut self,
         references: &[u32],
@@ -313,52 +492,54 @@ impl Instance {
         let mut worst = Status::Ok;
         for (refs, vals) in references.chunks(CHUNK).zip(values.chunks_mut(CHUNK)) {
             let mut buffer = [0 as c_int; CHUNK];
-            // SAFETY: `refs.len()` elements in both arrays.
-            let raw = unsafe {
-                (self.functions().get_boolean)(
-                    self.component,
-                    refs.as_ptr() as *const ValueReference,
-                    refs.len(),
-                    buffer.as_mut_ptr(),
-                )
-            };
-            worst = worst.max(self.check("fmi2GetBoolean", raw)?);
-            for (v, b) in vals.iter_mut().zip(buffer) {
-                *v = b != 0;
+            let mut bytes = [0u8; CHUNK];
+            let (c, n, r) = (
+                self.component,
+                refs.len(),
+                refs.as_ptr() as *const ValueReference,
+            );
+            // `n` elements in every array.
+            let result = call!(self,
+                "fmi2GetBoolean", f => (f.get_boolean)(c, r, n, buffer.as_mut_ptr()),
+                "fmi3GetBoolean", f => (f.get_boolean)(c, r, n, bytes.as_mut_ptr(), n));
+            worst = worst.max(self.check(result)?);
+            for ((v, b), byte) in vals.iter_mut().zip(buffer).zip(bytes) {
+                *v = b != 0 || byte != 0;
             }
         }
         Ok(worst)
     }
 
-    /// fmi2SetString for one variable.
+    /// fmi2SetString / fmi3SetString for one variable.
     pub fn set_string(&mut self, reference: u32, value: &str) -> Result<Status, FmiError> {
         let text = c_string(value, "string value")?;
         let pointer = text.as_ptr();
-        // SAFETY: one reference, one NUL-terminated string alive across the call.
-        let raw = unsafe {
-            (self.functions().set_string)(
-                self.component,
-                &reference as *const u32 as *const ValueReference,
-                1,
-                &pointer as *const *const c_char,
-            )
-        };
-        self.check("fmi2SetString", raw)
+        let (c, r, p) = (
+            self.component,
+            &reference as *const u32 as *const ValueReference,
+            &pointer as *const *const c_char,
+        );
+        // One reference, one NUL-terminated string alive across the call.
+        let result = call!(self,
+            "fmi2SetString", f => (f.set_string)(c, r, 1, p),
+            "fmi3SetString", f => (f.set_string)(c, r, 1, p, 1));
+        self.check(result)
     }
 
-    /// fmi2GetString for one variable (copied out at once, as the FMU owns the text).
+    /// fmi2GetString / fmi3GetString for one variable (copied out at once, as the FMU owns the
+    /// text).
     pub fn get_string(&mut self, reference: u32) -> Result<String, FmiError> {
         let mut pointer: *const c_char = std::ptr::null();
-        // SAFETY: one reference, one output pointer.
-        let raw = unsafe {
-            (self.functions().get_string)(
-                self.component,
-                &reference as *const u32 as *const ValueReference,
-                1,
-                &mut pointer,
-            )
-        };
-        self.check("fmi2GetString", raw)?;
+        let (c, r, p) = (
+            self.component,
+            &reference as *const u32 as *const ValueReference,
+            &mut pointer as *mut *const c_char,
+        );
+        // One reference, one output pointer.
+        let result = call!(self,
+            "fmi2GetString", f => (f.get_string)(c, r, 1, p),
+            "fmi3GetString", f => (f.get_string)(c, r, 1, p, 1));
+        self.check(result)?;
         if pointer.is_null() {
             return Ok(String::new());
         }
@@ -397,6 +578,7 @@ impl Instance {
             (VariableType::Integer, Value::Integer(v)) => self.set_integer(&[reference], &[*v]),
             (VariableType::Boolean, Value::Boolean(v)) => self.set_boolean(&[reference], &[*v]),
             (VariableType::String, Value::String(v)) => self.set_string(reference, v),
+            (VariableType::Unsupported(_), _) => Err(wrong("a type this master can set")),
             (_, Value::Real(_)) => Err(wrong("Real")),
             (_, Value::Integer(_)) => Err(wrong("Integer")),
             (_, Value::Boolean(_)) => Err(wrong("Boolean")),
@@ -425,6 +607,14 @@ impl Instance {
                 Ok(Value::Boolean(v[0]))
             }
             VariableType::String => Ok(Value::String(self.get_string(reference)?)),
+            kind @ VariableType::Unsupported(_) => Err(FmiError::WrongType {
+                model: self.fmu.description.model_name.clone(),
+                name: name.to_string(),
+                actual: kind.to_string(),
+                expected:
+                    "a type this master can get (Real/Float64, Integer/Int32, Boolean, String)"
+                        .into(),
+            }),
         }
     }
 
@@ -432,12 +622,16 @@ impl Instance {
         self.component as usize
     }
 
-    /// fmi2GetFMUstate: saves the instance's state (needs canGetAndSetFMUstate).
+    /// fmi2GetFMUstate / fmi3GetFMUState: saves the instance's state (needs
+    /// canGetAndSetFMUstate).
     pub fn get_state(&mut self) -> Result<FmuState, FmiError> {
         let mut pointer: FmuStatePtr = std::ptr::null_mut();
-        // SAFETY: valid component, one output pointer.
-        let raw = unsafe { (self.functions().get_fmu_state)(self.component, &mut pointer) };
-        self.check("fmi2GetFMUstate", raw)?;
+        let (c, p) = (self.component, &mut pointer as *mut FmuStatePtr);
+        // Valid component, one output pointer.
+        let result = call!(self,
+            "fmi2GetFMUstate", f => (f.get_fmu_state)(c, p),
+            "fmi3GetFMUState", f => (f.get_fmu_state)(c, p));
+        self.check(result)?;
         self.live_states.push(pointer);
         Ok(FmuState {
             pointer,
@@ -445,68 +639,67 @@ impl Instance {
         })
     }
 
-    /// fmi2SetFMUstate: restores a state saved from this instance.
+    /// fmi2SetFMUstate / fmi3SetFMUState: restores a state saved from this instance.
     pub fn set_state(&mut self, state: &FmuState) -> Result<Status, FmiError> {
         if state.owner != self.owner_id() {
-            return Err(
-                self.call_error("fmi2SetFMUstate (state of another instance)", Status::Error)
-            );
+            return Err(self.call_error("SetFMUstate (state of another instance)", Status::Error));
         }
-        // SAFETY: the state was made by this instance and not freed (it is owned by `state`).
-        let raw = unsafe { (self.functions().set_fmu_state)(self.component, state.pointer) };
-        self.check("fmi2SetFMUstate", raw)
+        let (c, p) = (self.component, state.pointer);
+        // The state was made by this instance and not freed (it is owned by `state`).
+        let result = call!(self,
+            "fmi2SetFMUstate", f => (f.set_fmu_state)(c, p),
+            "fmi3SetFMUState", f => (f.set_fmu_state)(c, p));
+        self.check(result)
     }
 
-    /// fmi2FreeFMUstate.
+    /// fmi2FreeFMUstate / fmi3FreeFMUState.
     pub fn free_state(&mut self, state: FmuState) -> Result<Status, FmiError> {
         if state.owner != self.owner_id() {
-            return Err(self.call_error(
-                "fmi2FreeFMUstate (state of another instance)",
-                Status::Error,
-            ));
+            return Err(self.call_error("FreeFMUstate (state of another instance)", Status::Error));
         }
         self.live_states.retain(|p| *p != state.pointer);
         let mut pointer = state.pointer;
-        // SAFETY: as for `set_state`; the pointer is not used afterwards.
-        let raw = unsafe { (self.functions().free_fmu_state)(self.component, &mut pointer) };
-        self.check("fmi2FreeFMUstate", raw)
+        let (c, p) = (self.component, &mut pointer as *mut FmuStatePtr);
+        // As for `set_state`; the pointer is not used afterwards.
+        let result = call!(self,
+            "fmi2FreeFMUstate", f => (f.free_fmu_state)(c, p),
+            "fmi3FreeFMUState", f => (f.free_fmu_state)(c, p));
+        self.check(result)
     }
 
     /// Serialises a saved state to bytes (needs canSerializeFMUstate).
     pub fn serialize_state(&mut self, state: &FmuState) -> Result<Vec<u8>, FmiError> {
         let mut size = 0usize;
-        // SAFETY: state of this instance, one output value.
-        let raw = unsafe {
-            (self.functions().serialized_fmu_state_size)(self.component, state.pointer, &mut size)
-        };
-        self.check("fmi2SerializedFMUstateSize", raw)?;
+        let (c, s, out) = (self.component, state.pointer, &mut size as *mut usize);
+        // A state of this instance, one output value.
+        let result = call!(self,
+            "fmi2SerializedFMUstateSize", f => (f.serialized_fmu_state_size)(c, s, out),
+            "fmi3SerializedFMUStateSize", f => (f.serialized_fmu_state_size)(c, s, out));
+        self.check(result)?;
         let mut bytes = vec![0u8; size];
-        // SAFETY: `bytes` has `size` elements.
-        let raw = unsafe {
-            (self.functions().serialize_fmu_state)(
-                self.component,
-                state.pointer,
-                bytes.as_mut_ptr() as *mut c_char,
-                size,
-            )
-        };
-        self.check("fmi2SerializeFMUstate", raw)?;
+        let b = bytes.as_mut_ptr();
+        // `bytes` has `size` elements.
+        let result = call!(self,
+            "fmi2SerializeFMUstate", f => (f.serialize_fmu_state)(c, s, b as *mut c_char, size),
+            "fmi3SerializeFMUState", f => (f.serialize_fmu_state)(c, s, b, size));
+        self.check(result)?;
         Ok(bytes)
     }
 
     /// Makes a saved state from serialised bytes.
     pub fn deserialize_state(&mut self, bytes: &[u8]) -> Result<FmuState, FmiError> {
         let mut pointer: FmuStatePtr = std::ptr::null_mut();
-        // SAFETY: `bytes` has `bytes.len()` elements; one output pointer.
-        let raw = unsafe {
-            (self.functions().deserialize_fmu_state)(
-                self.component,
-                bytes.as_ptr() as *const c_char,
-                bytes.len(),
-                &mut pointer,
-            )
-        };
-        self.check("fmi2DeSerializeFMUstate", raw)?;
+        let (c, b, n, p) = (
+            self.component,
+            bytes.as_ptr(),
+            bytes.len(),
+            &mut pointer as *mut FmuStatePtr,
+        );
+        // `bytes` has `n` elements; one output pointer.
+        let result = call!(self,
+            "fmi2DeSerializeFMUstate", f => (f.deserialize_fmu_state)(c, b as *const c_char, n, p),
+            "fmi3DeserializeFMUState", f => (f.deserialize_fmu_state)(c, b, n, p));
+        self.check(result)?;
         self.live_states.push(pointer);
         Ok(FmuState {
             pointer,
@@ -517,12 +710,21 @@ impl Instance {
 
 impl Drop for Instance {
     fn drop(&mut self) {
+        let c = self.component;
         for mut pointer in std::mem::take(&mut self.live_states) {
-            // SAFETY: states made by this instance and not yet freed.
-            unsafe { (self.functions().free_fmu_state)(self.component, &mut pointer) };
+            let p = &mut pointer as *mut FmuStatePtr;
+            // States made by this instance and not yet freed.
+            let _ = call!(self,
+                "fmi2FreeFMUstate", f => (f.free_fmu_state)(c, p),
+                "fmi3FreeFMUState", f => (f.free_fmu_state)(c, p));
         }
-        // SAFETY: the component is valid and not used afterwards; the environment and callbacks
-        // are dropped after this call.
-        unsafe { (self.functions().free_instance)(self.component) };
+        // The component is valid and not used afterwards; the environment and callbacks are
+        // dropped after this call.
+        match &self.fmu.library.api {
+            // SAFETY: see above.
+            Api::Fmi2(f) => unsafe { (f.free_instance)(c) },
+            // SAFETY: see above.
+            Api::Fmi3(f) => unsafe { (f.free_instance)(c) },
+        }
     }
 }

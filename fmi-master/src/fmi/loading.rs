@@ -1,13 +1,14 @@
 //! Where an FMU's shared library is, and the guarantee that it is inside the FMU: loading an FMU
 //! never runs code from anywhere else.
 //!
-//! The modelIdentifier names the library (`binaries/linux64/<modelIdentifier>.so`); it must be a
+//! The modelIdentifier names the library (`binaries/linux64/<modelIdentifier>.so`, FMI 3.0:
+//! `binaries/x86_64-linux/<modelIdentifier>.so`); it must be a
 //! plain file name, checked before any path is built from it. The path is then resolved (symbolic
 //! links followed) and must still lie inside the FMU's folder.
 
 use std::path::{Path, PathBuf};
 
-use super::{FmiError, PLATFORM};
+use super::{FmiError, FmiVersion, fmu::platform};
 
 /// What a modelIdentifier may be, as said in error messages.
 pub const PLAIN_FILE_NAME: &str =
@@ -25,11 +26,17 @@ pub fn is_plain_file_name(identifier: &str) -> bool {
             .any(|c| matches!(c, '/' | '\\' | ':') || c.is_control())
 }
 
-/// The shared library of the FMU unpacked in `root` (`binaries/linux64/<identifier>.so`), resolved
-/// and checked to be a file inside `root`. `origin` (the archive or folder the user named) is
-/// used in errors.
-pub fn binary_path(root: &Path, identifier: &str, origin: &Path) -> Result<PathBuf, FmiError> {
-    let expected = format!("binaries/{PLATFORM}/{identifier}.so");
+/// The shared library of the FMU of `version` unpacked in `root`
+/// (`binaries/<platform>/<identifier>.so`), resolved and checked to be a file inside `root`.
+/// `origin` (the archive or folder the user named) is used in errors.
+pub fn binary_path(
+    root: &Path,
+    identifier: &str,
+    version: FmiVersion,
+    origin: &Path,
+) -> Result<PathBuf, FmiError> {
+    let platform = platform(version);
+    let expected = format!("binaries/{platform}/{identifier}.so");
     if !is_plain_file_name(identifier) {
         return Err(FmiError::Unsupported {
             path: origin.to_path_buf(),
@@ -41,11 +48,11 @@ pub fn binary_path(root: &Path, identifier: &str, origin: &Path) -> Result<PathB
     }
     let missing = || FmiError::MissingEntry {
         archive: origin.to_path_buf(),
-        entry: format!("{expected} (this master runs {PLATFORM} binaries)"),
+        entry: format!("{expected} (this master runs {platform} binaries of {version})"),
     };
     let candidate = root
         .join("binaries")
-        .join(PLATFORM)
+        .join(platform)
         .join(format!("{identifier}.so"));
     let resolved = match candidate.canonicalize() {
         Ok(resolved) => resolved,

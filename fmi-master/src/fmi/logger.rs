@@ -4,12 +4,16 @@
 //! function handed to the FMU is a tiny C shim (`logger_shim.c`, compiled by `build.rs`) that
 //! formats the message with `vsnprintf` and calls [`receive`] with the finished text. The FMU's
 //! `#<type><vr>#` variable references are passed on unchanged.
+//!
+//! FMI 3.0's `fmi3LogMessageCallback` takes the finished message and no instance name: it is
+//! [`receive3`], which names the message after the instance the environment belongs to. Both
+//! end in the same sink, with the same record of the last reason.
 
 use std::ffi::{CStr, c_char, c_int, c_void};
 use std::sync::{Arc, Mutex};
 
 use super::Status;
-use super::binary::LoggerFn;
+use super::binary::{LogMessage3Fn, LoggerFn};
 
 /// One message logged by an FMU.
 #[derive(Debug, Clone, PartialEq)]
@@ -95,16 +99,19 @@ type SinkFn = unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_c
 pub(crate) struct LogEnvironment {
     sink_fn: SinkFn,
     sink: Arc<dyn LogSink>,
+    /// The instance's name, for FMI 3.0 messages (which do not carry it).
+    instance: String,
     /// The last message with a status other than OK (the FMU's reason for a failure), else the
     /// last message.
     last: Mutex<Option<LogMessage>>,
 }
 
 impl LogEnvironment {
-    pub(crate) fn new(sink: Arc<dyn LogSink>) -> Box<LogEnvironment> {
+    pub(crate) fn new(sink: Arc<dyn LogSink>, instance: &str) -> Box<LogEnvironment> {
         Box::new(LogEnvironment {
             sink_fn: receive,
             sink,
+            instance: instance.to_string(),
             last: Mutex::new(None),
         })
     }
@@ -166,18 +173,51 @@ unsafe extern "C" fn receive(
         // SAFETY: `env` is the `LogEnvironment` we passed as componentEnvironment; it outlives
         // the instance (freed after fmi2FreeInstance).
         let environment = unsafe { &*(env as *const LogEnvironment) };
-        let entry = LogMessage {
+        environment.deliver(LogMessage {
             instance: text(instance_name),
             status: Status::from_raw(status),
             category: text(category),
             message: text(message),
-        };
-        environment.sink.log(&entry);
-        let mut last = environment.last.lock().unwrap_or_else(|p| p.into_inner());
+        });
+    }));
+}
+
+impl LogEnvironment {
+    fn deliver(&self, entry: LogMessage) {
+        self.sink.log(&entry);
+        let mut last = self.last.lock().unwrap_or_else(|p| p.into_inner());
         let keep_previous =
             entry.status == Status::Ok && last.as_ref().is_some_and(|m| m.status != Status::Ok);
         if !keep_previous {
             *last = Some(entry);
         }
+    }
+}
+
+/// The `fmi3LogMessageCallback` to pass to fmi3InstantiateCoSimulation.
+pub(crate) fn log_message3_function() -> LogMessage3Fn {
+    receive3
+}
+
+/// FMI 3.0's logger: the message as the FMU formatted it. Never unwinds into C.
+unsafe extern "C" fn receive3(
+    env: *mut c_void,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        if env.is_null() {
+            return;
+        }
+        // SAFETY: `env` is the `LogEnvironment` we passed as instanceEnvironment; it outlives
+        // the instance (freed after fmi3FreeInstance).
+        let environment = unsafe { &*(env as *const LogEnvironment) };
+        environment.deliver(LogMessage {
+            instance: environment.instance.clone(),
+            status: Status::from_raw3(status),
+            category: text(category),
+            message: text(message),
+        });
     }));
 }

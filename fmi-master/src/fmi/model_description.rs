@@ -1,4 +1,5 @@
-//! `modelDescription.xml` of FMI 2.0: what a co-simulation master needs, read with quick-xml.
+//! `modelDescription.xml` of FMI 2.0 and FMI 3.0: what a co-simulation master needs, read with
+//! quick-xml into one model (FMI 3.0's layout is read by [`fmi3`]).
 //!
 //! Unknown attributes and elements are ignored (and not kept in memory); what is required and
 //! missing, or malformed, is an [`FmiError`] naming the file, the element (with its line) and the
@@ -14,19 +15,83 @@ use super::error::InvalidAttribute;
 use super::loading::{PLAIN_FILE_NAME, is_plain_file_name};
 use super::xml::{self, Element, Failure, Visitor, XmlError};
 
-/// The type of a scalar variable (FMI 2.0 `Real`, `Integer`, `Boolean`, `String`, `Enumeration`).
+mod fmi3;
+
+/// The FMI standard a description follows (its `fmiVersion`), among those this master reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum FmiVersion {
+    /// FMI 2.0 (`fmiVersion="2.0"`).
+    Fmi2,
+    /// FMI 3.0 (`fmiVersion="3.0"`, or a revision `3.0.x`).
+    Fmi3,
+}
+
+impl FmiVersion {
+    /// The version an `fmiVersion` attribute names, if it is one this master reads.
+    pub fn from_attribute(text: &str) -> Option<FmiVersion> {
+        match text {
+            "2.0" => Some(FmiVersion::Fmi2),
+            "3.0" => Some(FmiVersion::Fmi3),
+            other
+                if other.strip_prefix("3.0.").is_some_and(|revision| {
+                    !revision.is_empty() && revision.bytes().all(|b| b.is_ascii_digit())
+                }) =>
+            {
+                Some(FmiVersion::Fmi3)
+            }
+            _ => None,
+        }
+    }
+
+    /// `2.0` or `3.0`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            FmiVersion::Fmi2 => "2.0",
+            FmiVersion::Fmi3 => "3.0",
+        }
+    }
+
+    /// The prefix of the standard's C names: `fmi2` or `fmi3`.
+    pub fn prefix(self) -> &'static str {
+        match self {
+            FmiVersion::Fmi2 => "fmi2",
+            FmiVersion::Fmi3 => "fmi3",
+        }
+    }
+}
+
+impl std::fmt::Display for FmiVersion {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "FMI {}", self.as_str())
+    }
+}
+
+/// Whether the root element `root` is written in FMI 3.0's layout (`fmiVersion` 3.x).
+fn is_fmi3_layout(root: Option<&Element>) -> bool {
+    root.and_then(|r| r.attr("fmiVersion"))
+        .is_some_and(|v| v.trim_start().starts_with('3'))
+}
+
+/// The type of a scalar variable (FMI 2.0 `Real`, `Integer`, `Boolean`, `String`, `Enumeration`;
+/// FMI 3.0's `Float64`, `Int32`, `Boolean`, `String` are read as `Real`, `Integer`, `Boolean`,
+/// `String`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum VariableType {
-    /// 64-bit float.
+    /// 64-bit float (FMI 3.0 `Float64`).
     Real,
-    /// 32-bit signed integer.
+    /// 32-bit signed integer (FMI 3.0 `Int32`).
     Integer,
-    /// Boolean (fmi2Boolean, an int).
+    /// Boolean (fmi2Boolean, an int; fmi3Boolean, a C `bool`).
     Boolean,
     /// Text.
     String,
-    /// Enumeration (accessed as Integer).
+    /// FMI 2.0 enumeration (accessed as Integer).
     Enumeration,
+    /// A variable this master can neither get nor set, named as declared: FMI 3.0's other types
+    /// (`Float32`, `Int8` ... `UInt64`, `Binary`, `Clock`, `Enumeration`, accessed through
+    /// functions this master does not call) and arrays (`array`). It is read, listed and
+    /// checked, but cannot be connected, recorded or given a value.
+    Unsupported(&'static str),
 }
 
 impl VariableType {
@@ -46,7 +111,22 @@ impl VariableType {
             VariableType::Boolean => "Boolean",
             VariableType::String => "String",
             VariableType::Enumeration => "Enumeration",
+            VariableType::Unsupported(name) => name,
         }
+    }
+
+    /// The element name in a description of `version` (FMI 3.0 says `Float64` and `Int32`).
+    pub fn name_in(self, version: FmiVersion) -> &'static str {
+        match (version, self) {
+            (FmiVersion::Fmi3, VariableType::Real) => "Float64",
+            (FmiVersion::Fmi3, VariableType::Integer) => "Int32",
+            (_, other) => other.as_str(),
+        }
+    }
+
+    /// Whether this master can get and set it.
+    pub fn is_supported(self) -> bool {
+        !matches!(self, VariableType::Unsupported(_))
     }
 }
 
@@ -56,11 +136,14 @@ impl std::fmt::Display for VariableType {
     }
 }
 
-/// FMI 2.0 causality of a variable.
+/// Causality of a variable (FMI 2.0's, and FMI 3.0's structural parameter).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Causality {
     /// Independent parameter, set before initialisation.
     Parameter,
+    /// FMI 3.0 structural parameter (sizes arrays; set in configuration mode, which this master
+    /// does not enter).
+    StructuralParameter,
     /// Computed from parameters.
     CalculatedParameter,
     /// Set from outside during the run.
@@ -127,6 +210,7 @@ impl Value {
                 _ => None,
             },
             VariableType::String => Some(Value::String(text.to_string())),
+            VariableType::Unsupported(_) => None,
         }
     }
 }
@@ -145,8 +229,8 @@ impl std::fmt::Display for Value {
 /// The `<CoSimulation>` element: model identifier and capability flags.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct CoSimulation {
-    /// Name of the shared library (without `.so`) and prefix of nothing (FMI 2.0 binaries export
-    /// plain `fmi2*` names).
+    /// Name of the shared library (without `.so`) and prefix of nothing (the binaries export
+    /// plain `fmi2*` / `fmi3*` names).
     pub model_identifier: String,
     /// Needs an external tool to run.
     pub needs_execution_tool: bool,
@@ -162,12 +246,16 @@ pub struct CoSimulation {
     pub can_be_instantiated_only_once_per_process: bool,
     /// Ignores the memory callbacks.
     pub can_not_use_memory_management_functions: bool,
-    /// Implements fmi2GetFMUstate / fmi2SetFMUstate.
+    /// Implements fmi2GetFMUstate / fmi2SetFMUstate (FMI 3.0: canGetAndSetFMUState).
     pub can_get_and_set_fmu_state: bool,
-    /// Implements state serialisation.
+    /// Implements state serialisation (FMI 3.0: canSerializeFMUState).
     pub can_serialize_fmu_state: bool,
-    /// Implements fmi2GetDirectionalDerivative.
+    /// Implements fmi2GetDirectionalDerivative (FMI 3.0: providesDirectionalDerivatives).
     pub provides_directional_derivative: bool,
+    /// FMI 3.0: fmi3DoStep may return before the end of the step (earlyReturn).
+    pub might_return_early_from_do_step: bool,
+    /// FMI 3.0: the FMU has an event mode in co-simulation (this master does not use it).
+    pub has_event_mode: bool,
 }
 
 /// SI base-unit exponents, factor and offset of a unit: `value_SI = factor · value + offset`.
@@ -224,7 +312,8 @@ pub struct DefaultExperiment {
     pub step_size: Option<f64>,
 }
 
-/// A `<ScalarVariable>`.
+/// A `<ScalarVariable>` (FMI 3.0: a `<Float64>`, `<Int32>`, ... element of `<ModelVariables>`;
+/// its `<Alias>` names are not read).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ScalarVariable {
     /// Unique name, e.g. `node.L1.z`.
@@ -247,11 +336,13 @@ pub struct ScalarVariable {
     pub unit: Option<String>,
     /// The `declaredType`, if any.
     pub declared_type: Option<String>,
-    /// 1-based line of the `<ScalarVariable>` element.
+    /// 1-based line of the variable's element.
     pub line: usize,
 }
 
-/// An `<Unknown>` of `<ModelStructure>`: a variable and what it depends on.
+/// An `<Unknown>` of `<ModelStructure>` (FMI 3.0: an `<Output>`, `<ContinuousStateDerivative>`
+/// or `<InitialUnknown>`, whose value references are turned into indices): a variable and what
+/// it depends on.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Unknown {
     /// 1-based index into `<ModelVariables>` (as written; checked to be in range).
@@ -276,11 +367,14 @@ pub struct ModelStructure {
 /// What a co-simulation master reads from `modelDescription.xml`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModelDescription {
-    /// `fmiVersion` (must be "2.0" to be loaded).
+    /// `fmiVersion` as written (must be "2.0" or "3.0" to be loaded).
     pub fmi_version: String,
+    /// The standard `fmi_version` names (a description of any other is refused).
+    pub version: FmiVersion,
     /// `modelName`.
     pub model_name: String,
-    /// `guid`, passed to fmi2Instantiate.
+    /// `guid` (FMI 3.0: `instantiationToken`), passed to fmi2Instantiate /
+    /// fmi3InstantiateCoSimulation.
     pub guid: String,
     /// `description`.
     pub description: Option<String>,
@@ -308,6 +402,9 @@ fn wanted(ancestors: &[Element], name: &str) -> bool {
     let Some(parent) = ancestors.last() else {
         return true;
     };
+    if is_fmi3_layout(ancestors.first()) {
+        return fmi3::wanted(parent, name);
+    }
     let is_type = matches!(
         name,
         "Real" | "Integer" | "Boolean" | "String" | "Enumeration"
@@ -353,8 +450,8 @@ impl ModelDescription {
     }
 
     /// Reads and parses a modelDescription.xml from `input` (streamed, within the bounds of
-    /// [`limits`](super::limits)), then checks it against the rules of FMI 2.0; `file` names it
-    /// in errors. A failure to read `input` is an [`FmiError::Io`] for the path `file`.
+    /// [`limits`](super::limits)), then checks it against the rules of its standard (FMI 2.0 or
+    /// 3.0); `file` names it in errors. A failure to read `input` is an [`FmiError::Io`] for the path `file`.
     pub fn read<R: Read>(input: R, file: &str) -> Result<ModelDescription, FmiError> {
         let mut reading = Reading {
             parser: Parser { file },
@@ -383,11 +480,14 @@ impl ModelDescription {
             types,
             variables,
         } = reading;
-        let description = parser.model_description(&root, types.types, variables)?;
-        let problems = description_rules::violations(&description);
+        let (description, structure_problems) =
+            parser.model_description(&root, types.types, variables)?;
+        let fmi3_layout = structure_problems.is_some();
+        let problems = description_rules::violations(&description, structure_problems);
         if !problems.is_empty() {
             return Err(FmiError::InvalidDescription {
                 file: file.to_string(),
+                standard: if fmi3_layout { "FMI 3.0" } else { "FMI 2.0" },
                 problems,
             });
         }
@@ -409,6 +509,15 @@ struct TypeTable {
 impl TypeTable {
     fn get(&self, name: &str) -> Option<&SimpleType> {
         self.by_name.get(name).map(|&i| &self.types[i])
+    }
+
+    /// Adds a type; a later one of the same name is kept but not found by name.
+    fn insert(&mut self, simple_type: SimpleType) {
+        let index = self.types.len();
+        self.by_name
+            .entry(simple_type.name.clone())
+            .or_insert(index);
+        self.types.push(simple_type);
     }
 }
 
@@ -434,15 +543,25 @@ impl Visitor for Reading<'_> {
         element: Element,
     ) -> Result<Option<Element>, FmiError> {
         let parent = ancestors.last().map(|p| p.name.as_str());
+        if is_fmi3_layout(ancestors.first()) {
+            return match parent {
+                Some("TypeDefinitions") => {
+                    let simple_type = self.parser.simple_type3(&element)?;
+                    self.types.insert(simple_type);
+                    Ok(None)
+                }
+                Some("ModelVariables") => {
+                    let variable = self.parser.variable3(&element, &self.types)?;
+                    self.variables.push(variable);
+                    Ok(None)
+                }
+                _ => Ok(Some(element)),
+            };
+        }
         match (parent, element.name.as_str()) {
             (Some("TypeDefinitions"), "SimpleType") => {
                 let simple_type = self.parser.simple_type(&element)?;
-                let index = self.types.types.len();
-                self.types
-                    .by_name
-                    .entry(simple_type.name.clone())
-                    .or_insert(index);
-                self.types.types.push(simple_type);
+                self.types.insert(simple_type);
                 Ok(None)
             }
             (Some("ModelVariables"), "ScalarVariable") => {
@@ -513,13 +632,15 @@ impl Parser<'_> {
             .transpose()
     }
 
-    /// The description from the tree left by [`Reading`] (`root`) and what it took from it.
+    /// The description from the tree left by [`Reading`] (`root`) and what it took from it, and
+    /// for FMI 3.0's layout the violations found while reading its `<ModelStructure>` (value
+    /// references that name no variable, or the wrong one).
     fn model_description(
         &self,
         root: &Element,
         types: Vec<SimpleType>,
         variables: Vec<ScalarVariable>,
-    ) -> Result<ModelDescription, FmiError> {
+    ) -> Result<(ModelDescription, Option<Vec<String>>), FmiError> {
         if root.name != "fmiModelDescription" {
             return Err(FmiError::InvalidStructure {
                 file: self.file.to_string(),
@@ -530,11 +651,23 @@ impl Parser<'_> {
             });
         }
         let fmi_version = self.required(root, "fmiVersion")?.to_string();
+        let Some(version) = FmiVersion::from_attribute(&fmi_version) else {
+            return Err(self.invalid(root, "fmiVersion", &fmi_version, "2.0, 3.0"));
+        };
+        let fmi3 = is_fmi3_layout(Some(root));
         let model_name = self.required(root, "modelName")?.to_string();
-        let guid = self.required(root, "guid")?.to_string();
+        let guid = self
+            .required(root, if fmi3 { "instantiationToken" } else { "guid" })?
+            .to_string();
         let co_simulation = root
             .child("CoSimulation")
-            .map(|cs| self.co_simulation(cs))
+            .map(|cs| {
+                if fmi3 {
+                    self.co_simulation3(cs)
+                } else {
+                    self.co_simulation(cs)
+                }
+            })
             .transpose()?;
         let units = match root.child("UnitDefinitions") {
             Some(defs) => defs
@@ -576,11 +709,16 @@ impl Parser<'_> {
                 });
             }
         }
-        let model_structure = match root.child("ModelStructure") {
-            Some(structure) => self.model_structure(structure)?,
-            None => ModelStructure::default(),
+        let (model_structure, structure_problems) = match root.child("ModelStructure") {
+            Some(structure) if fmi3 => {
+                let (read, problems) = self.model_structure3(structure, &variables)?;
+                (read, Some(problems))
+            }
+            Some(structure) => (self.model_structure(structure)?, None),
+            None => (ModelStructure::default(), fmi3.then(Vec::new)),
         };
-        Ok(ModelDescription {
+        let description = ModelDescription {
+            version,
             fmi_version,
             model_name,
             guid,
@@ -593,7 +731,8 @@ impl Parser<'_> {
             default_experiment,
             variables,
             model_structure,
-        })
+        };
+        Ok((description, structure_problems))
     }
 
     fn unknowns(&self, list: Option<&Element>) -> Result<Vec<Unknown>, FmiError> {
@@ -665,6 +804,8 @@ impl Parser<'_> {
             can_get_and_set_fmu_state: self.boolean(cs, "canGetAndSetFMUstate")?,
             can_serialize_fmu_state: self.boolean(cs, "canSerializeFMUstate")?,
             provides_directional_derivative: self.boolean(cs, "providesDirectionalDerivative")?,
+            might_return_early_from_do_step: false,
+            has_event_mode: false,
         })
     }
 

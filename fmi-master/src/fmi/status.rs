@@ -1,8 +1,10 @@
-//! `fmi2Status` as a Rust enum.
+//! `fmi2Status` and `fmi3Status` as one Rust enum.
 
 use std::ffi::c_int;
 
-/// The status an FMI 2.0 function returns.
+use super::FmiVersion;
+
+/// The status an FMI function returns (FMI 3.0 has the same ones but Pending).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Status {
     /// fmi2OK: all well.
@@ -32,7 +34,34 @@ impl Status {
         }
     }
 
-    /// The name used in the FMI standard, e.g. `fmi2Discard`.
+    /// Converts the C value of an `fmi3Status`; values outside the enumeration count as
+    /// fmi3Fatal.
+    pub fn from_raw3(raw: c_int) -> Status {
+        match raw {
+            0 => Status::Ok,
+            1 => Status::Warning,
+            2 => Status::Discard,
+            3 => Status::Error,
+            _ => Status::Fatal,
+        }
+    }
+
+    /// The name used in the standard of `version`, e.g. `fmi3Discard`.
+    pub fn name_in(self, version: FmiVersion) -> &'static str {
+        match version {
+            FmiVersion::Fmi2 => self.as_str(),
+            FmiVersion::Fmi3 => match self {
+                Status::Ok => "fmi3OK",
+                Status::Warning => "fmi3Warning",
+                Status::Discard => "fmi3Discard",
+                Status::Error => "fmi3Error",
+                Status::Fatal => "fmi3Fatal",
+                Status::Pending => "fmi3Pending (not an FMI 3.0 status)",
+            },
+        }
+    }
+
+    /// The name used in the FMI 2.0 standard, e.g. `fmi2Discard`.
     pub fn as_str(self) -> &'static str {
         match self {
             Status::Ok => "fmi2OK",

@@ -7,8 +7,10 @@ use std::sync::Arc;
 use super::exchange::{ExchangeError, InputPlan};
 use super::order::{derived_order, given_order};
 use super::recording::Recording;
-use super::{Algorithm, Experiment, MasterError, StepFailure};
-use crate::fmi::{Causality, Fmu, Instance, LogSink, ModelDescription, Status, Value, Variability};
+use super::{Algorithm, Experiment, MasterError, StepFailure, StepStop};
+use crate::fmi::{
+    Causality, Fmu, Instance, LogSink, ModelDescription, Status, StepReport, Value, Variability,
+};
 use crate::results::{Column, ResultSink};
 use crate::ssp::{ResolvedConnection, System, SystemError, find_variable, resolve_connections};
 
@@ -46,7 +48,7 @@ pub struct Simulation {
     steps_done: usize,
     /// The step or reading that stopped the simulation, if one did.
     stopped: Option<StepFailure>,
-    /// Whether fmi2Terminate was called.
+    /// Whether the instances were terminated.
     terminated: bool,
 }
 
@@ -76,8 +78,9 @@ fn parse_parameter(
 
 impl Simulation {
     /// Loads the FMUs of `system`, checks its connections and parameters and the experiment,
-    /// instantiates every component (messages to `log`), calls fmi2SetupExperiment, applies the
-    /// parameter values, and initialises (enter and exit initialisation mode).
+    /// instantiates every component (messages to `log`), calls fmi2SetupExperiment (FMI 3.0: the
+    /// same values go to fmi3EnterInitializationMode), applies the parameter values, and
+    /// initialises (enter and exit initialisation mode). FMI 2.0 and 3.0 components mix freely.
     pub fn new(
         system: &System,
         experiment: Experiment,
@@ -211,6 +214,8 @@ impl Simulation {
             time,
             status,
             reason,
+            stop: StepStop::Failed,
+            version: self.instances[component].fmi_version(),
         }
     }
 
@@ -223,13 +228,27 @@ impl Simulation {
         )
     }
 
-    fn step_failure(&self, component: usize, time: f64, status: Status) -> StepFailure {
-        let reason = match (status, self.instances[component].last_message()) {
+    fn step_failure(&self, component: usize, time: f64, report: StepReport) -> StepFailure {
+        let reason = match (report.status, self.instances[component].last_message()) {
             (Status::Pending, _) => "asynchronous steps (fmi2Pending) are not supported".into(),
             (_, Some(message)) => message.message,
             (_, None) => "the FMU logged no reason".into(),
         };
-        self.failure(component, time, status, reason)
+        let mut failure = self.failure(component, time, report.status, reason);
+        // A failed status says it all; else the flags say why a successful call fell short.
+        if report.status.is_success() {
+            let last_successful_time = report.last_successful_time.unwrap_or(time);
+            failure.stop = if report.terminate_simulation {
+                StepStop::TerminateRequested {
+                    last_successful_time,
+                }
+            } else {
+                StepStop::EarlyReturn {
+                    last_successful_time,
+                }
+            };
+        }
+        failure
     }
 
     /// The current communication point t_n (s): the start time before the first step, the stop
@@ -249,16 +268,17 @@ impl Simulation {
     }
 
     /// One communication step from the current point t_n to t_{n+1}: the connected values are
-    /// exchanged as the algorithm says, then every component does fmi2DoStep.
+    /// exchanged as the algorithm says, then every component does fmi2DoStep / fmi3DoStep.
     ///
     /// Between steps the caller may read any variable and set inputs through
     /// [`Simulation::instance_mut`] (for instance a load applied from a chosen time on); a value
     /// set on a connected input is overwritten by the next exchange. Recording is the caller's
     /// choice too ([`Simulation::record`]).
     ///
-    /// Fails with [`MasterError::Step`] when an FMU does not complete the step (fmi2Discard,
-    /// fmi2Error, fmi2Fatal, fmi2Pending) or a connected value cannot be read or set: the
-    /// simulation stays at t_n and every later call returns the same failure. Fails with
+    /// Fails with [`MasterError::Step`] when an FMU does not complete the step (Discard, Error,
+    /// Fatal, fmi2Pending; for FMI 3.0 also an early return or a request to terminate, see
+    /// [`StepStop`]) or a connected value cannot be read or set: the simulation stays at t_n and
+    /// every later call returns the same failure. Fails with
     /// [`MasterError::Experiment`] when the stop time is already reached.
     pub fn step(&mut self) -> Result<(), MasterError> {
         if let Some(failure) = &self.stopped {
@@ -283,7 +303,7 @@ impl Simulation {
         }
     }
 
-    /// fmi2Terminate on every instance, once (when the caller is done stepping; [`Simulation::run`]
+    /// fmi2Terminate / fmi3Terminate on every instance, once (when the caller is done stepping; [`Simulation::run`]
     /// calls it when it reaches the stop time). Later calls do nothing.
     pub fn terminate(&mut self) -> Result<(), MasterError> {
         if self.terminated {
@@ -300,8 +320,8 @@ impl Simulation {
     /// recording every output at the current point, at every point t_n with n a multiple of
     /// `record_every`, and at the stop time into `sink` (its `begin` is called first);
     /// `progress` receives the time (s) at each recorded point. A step that an FMU does not
-    /// complete (fmi2Discard, fmi2Error, fmi2Fatal) stops the run: the outcome names it with the
-    /// FMU's reason, and the rows so far are in the sink. At the stop time the instances are
+    /// complete (Discard, Error, Fatal, an FMI 3.0 early return or request to terminate) stops the
+    /// run: the outcome names it with the FMU's reason, and the rows so far are in the sink. At the stop time the instances are
     /// terminated.
     pub fn run(
         &mut self,
@@ -421,11 +441,11 @@ impl Simulation {
     }
 
     fn do_step(&mut self, component: usize, time: f64, step: f64) -> Result<(), StepFailure> {
-        let status = self.instances[component].do_step(time, step, true);
-        if status.is_success() {
+        let report = self.instances[component].step(time, step, true);
+        if report.is_complete() {
             Ok(())
         } else {
-            Err(self.step_failure(component, time, status))
+            Err(self.step_failure(component, time, report))
         }
     }
 }

@@ -138,6 +138,7 @@ pub fn find_variable<'a>(
 fn causality_name(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
+        Causality::StructuralParameter => "structuralParameter",
         Causality::CalculatedParameter => "calculatedParameter",
         Causality::Input => "input",
         Causality::Output => "output",
@@ -222,6 +223,14 @@ pub fn resolve_connections(
             )));
         }
         let kind = start.kind.access_type();
+        if let Some(unsupported) = [start.kind, end.kind]
+            .into_iter()
+            .find(|k| !k.is_supported())
+        {
+            return Err(fail(format!(
+                "variables of type {unsupported} cannot be exchanged by this master (allowed: Real/Float64, Integer/Int32, Boolean)"
+            )));
+        }
         if kind != end.kind.access_type() {
             return Err(fail(format!(
                 "types differ: {} -> {} (allowed: the same type on both ends)",

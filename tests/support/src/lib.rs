@@ -1,5 +1,5 @@
-//! What the workspace's Rust tests share: FMUs built from the tiny C model `toy_fmu.c` (compiled
-//! with the system C compiler `cc`) and systems of them, zip archives with chosen entries, the
+//! What the workspace's Rust tests share: FMUs built from the tiny C model `toy_fmu.c` and its
+//! FMI 3.0 twin `toy_fmu3.c` (compiled with the system C compiler `cc`) and systems of them, zip archives with chosen entries, the
 //! packaged FMUs of `cargo xtask dist` ([`dist`]), the Python venv with the FMUs pythonfmu builds
 //! ([`python`]), and one rule for what is missing ([`require`]: a skip, or a failure under
 //! `SPINE_REQUIRE_ALL=1`); hostile archives ([`raw_zip`], [`malformed`]) and measured child
@@ -96,6 +96,85 @@ pub fn toy_library(omit_do_step: bool) -> PathBuf {
     .clone()
 }
 
+/// The modelDescription.xml of the FMI 3.0 toy FMU (`toy_fmu3.c`) with model identifier `id`:
+/// the variables of [`toy_model_description`] with the same value references, and the two
+/// parameters of FMI 3.0's step outcomes (`return_early_at`, `terminate_at`).
+pub fn toy3_model_description(id: &str, units: &ToyUnits) -> String {
+    format!(
+        r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="Toy3" instantiationToken="{{toy3-token}}" generationTool="test-support">
+  <CoSimulation modelIdentifier="{id}" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" mightReturnEarlyFromDoStep="true"/>
+  <UnitDefinitions>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="mm"><BaseUnit m="1" factor="0.001"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+  </UnitDefinitions>
+  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.1"/>
+  <ModelVariables>
+    <Float64 name="u" valueReference="0" causality="input" start="0"{u}/>
+    <Float64 name="y" valueReference="1" causality="output" initial="calculated"{y}/>
+    <Float64 name="k" valueReference="2" causality="parameter" variability="tunable" start="1"/>
+    <Float64 name="c" valueReference="3" causality="parameter" variability="tunable" start="0"/>
+    <Float64 name="fail_at" valueReference="4" causality="parameter" variability="fixed" start="1e300"/>
+    <Int32 name="fail_status" valueReference="5" causality="parameter" variability="fixed" start="2"/>
+    <Int32 name="steps" valueReference="6" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="enabled" valueReference="7" causality="input" variability="discrete" start="true"/>
+    <String name="label" valueReference="8" causality="parameter" variability="fixed"><Start value="toy"/></String>
+    <Float64 name="return_early_at" valueReference="9" causality="parameter" variability="fixed" start="1e300"/>
+    <Float64 name="terminate_at" valueReference="10" causality="parameter" variability="fixed" start="1e300"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="1" dependencies="0 7"/>
+    <Output valueReference="6" dependencies=""/>
+  </ModelStructure>
+</fmiModelDescription>
+"#,
+        u = unit_attr(units.u),
+        y = unit_attr(units.y),
+    )
+}
+
+/// Compiles the FMI 3.0 toy model (`toy_fmu3.c`) into a shared library.
+pub fn toy3_library() -> PathBuf {
+    static LIBRARY: OnceLock<PathBuf> = OnceLock::new();
+    LIBRARY
+        .get_or_init(|| {
+            let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/toy_fmu3.c");
+            let output = scratch().join("toy3.so");
+            let status = Command::new("cc")
+                .args(["-shared", "-fPIC", "-O2", "-fvisibility=hidden", "-o"])
+                .arg(&output)
+                .arg(&source)
+                .arg("-lm")
+                .status()
+                .expect("the C compiler `cc` runs");
+            assert!(status.success(), "compiling {} failed", source.display());
+            output
+        })
+        .clone()
+}
+
+/// Builds an FMI 3.0 toy FMU archive named `<file_stem>.fmu` with model identifier `id`
+/// (`binaries/x86_64-linux/<id>.so`).
+pub fn toy3_fmu(file_stem: &str, id: &str, units: &ToyUnits) -> PathBuf {
+    toy3_fmu_with(file_stem, id, &toy3_model_description(id, units))
+}
+
+/// Builds an FMI 3.0 toy FMU archive with the given modelDescription text.
+pub fn toy3_fmu_with(file_stem: &str, id: &str, model_description: &str) -> PathBuf {
+    let library = std::fs::read(toy3_library()).expect("read library");
+    let path = scratch().join(format!("{file_stem}.fmu"));
+    let binary = format!("binaries/x86_64-linux/{id}.so");
+    write_zip(
+        &path,
+        &[
+            ("modelDescription.xml", model_description.as_bytes()),
+            (binary.as_str(), &library),
+        ],
+    );
+    path
+}
+
 /// Writes a zip archive at `path` with the given (name, contents) entries, names stored as given.
 /// The archive is written under a unique temporary name and renamed into place, so tests running in
 /// parallel that build the same archive never read one half-written.
@@ -148,20 +227,42 @@ pub fn scratch_path(name: &str) -> PathBuf {
     scratch().join(name)
 }
 
+/// Which FMI standard each toy of [`toy_loop_system_of`] follows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ToyStandard {
+    /// `toy_fmu.c`, FMI 2.0.
+    Fmi2,
+    /// `toy_fmu3.c`, FMI 3.0.
+    Fmi3,
+}
+
+fn toy_of(standard: ToyStandard, file_stem: &str, units: &ToyUnits) -> PathBuf {
+    match standard {
+        ToyStandard::Fmi2 => toy_fmu(file_stem, "toy", units),
+        ToyStandard::Fmi3 => toy3_fmu(file_stem, "toy3", units),
+    }
+}
+
 /// Two toy FMUs in a loop whose connections convert units: `source.y` (m) → `gain.u` (mm) and
 /// `gain.y` → `source.u` (no units). The archives are named `<stem>_m.fmu` and `<stem>_mm.fmu`.
 pub fn toy_loop_system(stem: &str) -> System {
-    let source = toy_fmu(
+    toy_loop_system_of(stem, ToyStandard::Fmi2, ToyStandard::Fmi2)
+}
+
+/// [`toy_loop_system`] with the source and the gain of the given standards (FMI 2.0, 3.0, or
+/// one of each).
+pub fn toy_loop_system_of(stem: &str, source: ToyStandard, gain: ToyStandard) -> System {
+    let source = toy_of(
+        source,
         &format!("{stem}_m"),
-        "toy",
         &ToyUnits {
             u: None,
             y: Some("m"),
         },
     );
-    let gain = toy_fmu(
+    let gain = toy_of(
+        gain,
         &format!("{stem}_mm"),
-        "toy",
         &ToyUnits {
             u: Some("mm"),
             y: None,

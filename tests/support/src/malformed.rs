@@ -407,13 +407,70 @@ pub fn battery(dir: &Path) -> Vec<Case> {
         fmu_entries(&out_of_range),
         "index 99 is not the index of a variable (allowed: 1 to 9)",
     );
+    let v1 = md.replace("fmiVersion=\"2.0\"", "fmiVersion=\"1.0\"");
+    add(
+        &mut cases,
+        dir,
+        "fmi1",
+        fmu_entries(&v1),
+        "attribute `fmiVersion` = \"1.0\" is invalid (allowed: 2.0, 3.0)",
+    );
+    // An FMI 2.0 description that only claims 3.0: read as FMI 3.0, it misses what 3.0 needs.
     let v3 = md.replace("fmiVersion=\"2.0\"", "fmiVersion=\"3.0\"");
     add(
         &mut cases,
         dir,
-        "fmi3",
+        "fmi3-claimed",
         fmu_entries(&v3),
-        "fmiVersion \"3.0\" is not supported",
+        "<fmiModelDescription> has no required attribute `instantiationToken`",
+    );
+    // FMI 3.0 descriptions meet the same guards.
+    let md3 = crate::toy3_model_description("toy3", &crate::ToyUnits::default());
+    let fmi3_entries = |md: &str| {
+        vec![
+            RawEntry::deflated("modelDescription.xml", md.as_bytes()),
+            RawEntry::deflated(
+                "binaries/x86_64-linux/toy3.so",
+                &std::fs::read(crate::toy3_library()).expect("read library"),
+            ),
+        ]
+    };
+    let absolute3 = md3.replace(
+        "modelIdentifier=\"toy3\"",
+        &format!("modelIdentifier=\"{}\"", outside_stem.display()),
+    );
+    add(
+        &mut cases,
+        dir,
+        "fmi3-absolute-identifier",
+        fmi3_entries(&absolute3),
+        "<CoSimulation> attribute `modelIdentifier`",
+    );
+    let shared3 = md3.replace(
+        "name=\"y\" valueReference=\"1\"",
+        "name=\"y\" valueReference=\"0\"",
+    );
+    add(
+        &mut cases,
+        dir,
+        "fmi3-shared-value-reference",
+        fmi3_entries(&shared3),
+        "variables `u` (input) and `y` (output) share value reference 0: FMI 3.0 value references are unique",
+    );
+    let nested3 = md3.replace(
+        "  <ModelVariables>",
+        &format!(
+            "  <Annotations>{}{}</Annotations>\n  <ModelVariables>",
+            "<a>".repeat(100_000),
+            "</a>".repeat(100_000)
+        ),
+    );
+    add(
+        &mut cases,
+        dir,
+        "fmi3-deep-nesting",
+        fmi3_entries(&nested3),
+        "elements are nested more than 256 deep (MAX_XML_DEPTH)",
     );
 
     // An unpacked FMU whose binary is a link to a library outside it.
