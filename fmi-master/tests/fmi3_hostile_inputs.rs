@@ -178,8 +178,8 @@ fn a_description_that_breaks_fmi_3_is_refused_with_every_violation() {
             .as_str(),
             "variable `k` (line 13): start = NaN is not a finite number (a Real start value must be finite);",
             "variables `k` (parameter) and `c` (parameter) share value reference 2: FMI 3.0 value references are unique (another name for a variable is an <Alias>);",
-            "<ModelStructure><Output> line 25: value reference 99 is not the value reference of a variable;",
-            "<ModelStructure><Output> line 25: value reference 4 is `fail_at` (causality parameter); only outputs are listed there",
+            "<ModelStructure><Output> line 26: value reference 99 is not the value reference of a variable;",
+            "<ModelStructure><Output> line 26: value reference 4 is `fail_at` (causality parameter); only outputs are listed there",
         ],
         "{text}"
     );

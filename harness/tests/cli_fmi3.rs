@@ -87,7 +87,7 @@ fn info_describes_an_fmi3_fmu_in_fmi3_terms() {
         "instantiationToken {toy3-token}\n",
         "  canGetAndSetFMUState yes, canSerializeFMUState yes,",
         "  mightReturnEarlyFromDoStep yes, hasEventMode no",
-        "variables: 11 (7 parameters, 2 inputs, 2 outputs)",
+        "variables: 12 (7 parameters, 2 inputs, 2 outputs)",
         "binary: binaries/x86_64-linux/toy3.so loaded, the 23 FMI 3.0 functions this master calls resolved; fmi3GetVersion \"3.0\"",
     ] {
         assert!(out.contains(expected), "`{expected}` not in:\n{out}");

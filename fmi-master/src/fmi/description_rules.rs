@@ -10,7 +10,8 @@
 //! Outputs, locals and calculated parameters may alias each other freely, as Modelica tools do.
 //!
 //! FMI 3.0 has no shared value references: another name for a variable is an `<Alias>` element
-//! inside it, so every value reference names one variable. Its `<ModelStructure>` refers to
+//! inside it, so every value reference names one variable; and it has exactly one independent
+//! variable (time). Its `<ModelStructure>` refers to
 //! variables by value reference, checked while it is read (`model_description::fmi3`).
 
 use super::model_description::{Causality, ModelDescription, ScalarVariable, Unknown, Value};
@@ -164,6 +165,29 @@ fn structure(md: &ModelDescription, problems: &mut Vec<String>) {
     }
 }
 
+fn one_independent_variable(md: &ModelDescription, problems: &mut Vec<String>) {
+    let independent: Vec<&str> = md
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Independent)
+        .map(|v| v.name.as_str())
+        .collect();
+    if independent.len() != 1 {
+        let found = if independent.is_empty() {
+            "none".to_string()
+        } else {
+            independent
+                .iter()
+                .map(|n| format!("`{n}`"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        problems.push(format!(
+            "FMI 3.0 needs exactly one variable with causality independent (found: {found})"
+        ));
+    }
+}
+
 fn unique_value_references(md: &ModelDescription, problems: &mut Vec<String>) {
     let mut order: Vec<&ScalarVariable> = md.variables.iter().collect();
     order.sort_by_key(|v| (v.value_reference, v.line));
@@ -195,6 +219,7 @@ pub(crate) fn violations(
     let mut problems = Vec::new();
     finite_values(md, &mut problems);
     if let Some(found_while_reading) = fmi3_structure {
+        one_independent_variable(md, &mut problems);
         unique_value_references(md, &mut problems);
         problems.extend(found_while_reading);
     } else {

@@ -1,5 +1,12 @@
-"""A fixed-step FMI 2.0 co-simulation master on fmpy's `FMU2Slave`, doing exactly what the Rust
-master (`harness/src/master/`) does, call for call, so that both give bit-identical results.
+"""A fixed-step FMI 2.0 and 3.0 co-simulation master on fmpy's `FMU2Slave` and `FMU3Slave`,
+doing exactly what the Rust master (`fmi-master/src/master/`) does, call for call, so that both
+give bit-identical results.
+
+FMI 3.0 components are driven through the same calls by `_Fmi3Calls`: fmi3InstantiateCoSimulation
+(no event mode, no early return allowed), the experiment's times passed to
+fmi3EnterInitializationMode (FMI 3.0 has no SetupExperiment), Float64 / Int32 / Boolean for Real
+/ Integer / Boolean, and an fmi3DoStep that returns early or asks to terminate ending the run as a
+failed step does (status fmi3OK, the reason saying which).
 
 What "exactly" means (read from `harness/src/master/{simulation,exchange,recording,experiment,
 order}.rs` and `harness/src/cli/run.rs`):
@@ -39,6 +46,7 @@ from pathlib import Path
 
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
+from fmpy.fmi3 import FMU3Slave
 from fmpy.fmi2 import (
     FMU2Slave,
     fmi2CallbackAllocateMemoryTYPE,
@@ -50,6 +58,78 @@ from fmpy import calloc, free
 
 STATUS_NAMES = ["fmi2OK", "fmi2Warning", "fmi2Discard", "fmi2Error", "fmi2Fatal", "fmi2Pending"]
 """fmi2Status values by number."""
+
+STATUS_NAMES_3 = ["fmi3OK", "fmi3Warning", "fmi3Discard", "fmi3Error", "fmi3Fatal"]
+"""fmi3Status values by number."""
+
+TYPES_3 = {"Float64": "Real", "Int32": "Integer", "Boolean": "Boolean", "String": "String"}
+"""FMI 3.0 variable types by the FMI 2.0 name the master uses for them (the others it does not
+exchange or record, as the Rust master)."""
+
+
+class EarlyStop(Exception):
+    """fmi3DoStep returned OK or Warning but did not complete the step: `reason` says how."""
+
+    def __init__(self, reason: str):
+        super().__init__(reason)
+        self.reason = reason
+
+
+class _Fmi3Calls:
+    """An fmpy `FMU3Slave` behind the FMI 2.0 calls the loop makes (see the module docstring)."""
+
+    def __init__(self, slave: FMU3Slave):
+        self.slave = slave
+        self._experiment = (None, 0.0, None)
+
+    @property
+    def component(self):
+        return self.slave.component
+
+    @component.setter
+    def component(self, value):
+        self.slave.component = value
+
+    def setupExperiment(self, tolerance=None, startTime=0.0, stopTime=None):
+        self._experiment = (tolerance, startTime, stopTime)
+
+    def enterInitializationMode(self):
+        tolerance, start, stop = self._experiment
+        self.slave.enterInitializationMode(tolerance=tolerance, startTime=start, stopTime=stop)
+
+    def exitInitializationMode(self):
+        self.slave.exitInitializationMode()
+
+    def getReal(self, vr):
+        return self.slave.getFloat64(vr)
+
+    def setReal(self, vr, values):
+        self.slave.setFloat64(vr, values)
+
+    def getInteger(self, vr):
+        return self.slave.getInt32(vr)
+
+    def setInteger(self, vr, values):
+        self.slave.setInt32(vr, values)
+
+    def getBoolean(self, vr):
+        return self.slave.getBoolean(vr)
+
+    def setBoolean(self, vr, values):
+        self.slave.setBoolean(vr, values)
+
+    def doStep(self, time, step, no_set_state_prior):
+        _, terminate, early, last = self.slave.doStep(time, step, no_set_state_prior)
+        if terminate:
+            raise EarlyStop(f"fmi3DoStep asked to end the simulation (terminateSimulation) at t = {last} s")
+        if early:
+            raise EarlyStop(f"fmi3DoStep returned early (earlyReturn) at t = {last} s")
+
+    def terminate(self):
+        self.slave.terminate()
+
+    def freeInstance(self):
+        self.slave.freeInstance()
 
 
 @dataclass
@@ -158,14 +238,31 @@ class Component:
             self.description = read_model_description(str(self.path))
             self.unzip_dir = extract(str(self.path))
         if self.description.coSimulation is None:
-            raise ValueError(f"{self.path}: not an FMI 2.0 co-simulation FMU")
+            raise ValueError(f"{self.path}: not a co-simulation FMU")
         self.variables = {v.name: v for v in self.description.modelVariables}
-        self.fmu = FMU2Slave(
+        arguments = dict(
             guid=self.description.guid,
             unzipDirectory=self.unzip_dir,
             modelIdentifier=self.description.coSimulation.modelIdentifier,
             instanceName=self.name,
         )
+        if self.is_fmi3():
+            self.fmu = _Fmi3Calls(FMU3Slave(**arguments))
+        else:
+            self.fmu = FMU2Slave(**arguments)
+
+    def is_fmi3(self) -> bool:
+        """Whether the FMU is FMI 3.0."""
+        return self.description.fmiVersion.startswith("3.")
+
+    def kind(self, variable) -> str:
+        """The variable's type by its FMI 2.0 name (Float64 is Real, ...)."""
+        return TYPES_3.get(variable.type, variable.type) if self.is_fmi3() else variable.type
+
+    def status_name(self, status: int) -> str:
+        """The status's name in the FMU's standard."""
+        names = STATUS_NAMES_3 if self.is_fmi3() else STATUS_NAMES
+        return names[status] if 0 <= status < len(names) else f"status {status}"
 
     def _log(self, _env, _instance, status, category, message) -> None:
         self.messages.append(
@@ -177,8 +274,15 @@ class Component:
         )
         del self.messages[:-100]
 
+    def _log3(self, _env, status, category, message) -> None:
+        self._log(None, None, status, category, message)
+
     def instantiate(self) -> None:
-        """fmi2Instantiate with loggingOn, the messages kept in `messages` (last 100)."""
+        """fmi2Instantiate / fmi3InstantiateCoSimulation with loggingOn, the messages kept in
+        `messages` (last 100)."""
+        if self.is_fmi3():
+            self.fmu.slave.instantiate(loggingOn=True, logMessage=self._log3)
+            return
         callbacks = fmi2CallbackFunctions()
         callbacks.logger = fmi2CallbackLoggerTYPE(self._log)
         callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
@@ -192,6 +296,13 @@ class Component:
 
     def outputs(self) -> list:
         """Real, Integer, Boolean and Enumeration outputs, in modelDescription order."""
+        if self.is_fmi3():
+            allowed = ("Real", "Integer", "Boolean")
+            return [
+                v
+                for v in self.description.modelVariables
+                if v.causality == "output" and self.kind(v) in allowed and not v.dimensions
+            ]
         return [
             v
             for v in self.description.modelVariables
@@ -204,11 +315,12 @@ class Component:
         if variable is None:
             raise KeyError(f"{self.name} has no variable `{name}`")
         vr = [variable.valueReference]
-        if variable.type == "Real":
+        kind = self.kind(variable)
+        if kind == "Real":
             self.fmu.setReal(vr, [float(value)])
-        elif variable.type in ("Integer", "Enumeration"):
+        elif kind in ("Integer", "Enumeration") and not (self.is_fmi3() and kind == "Enumeration"):
             self.fmu.setInteger(vr, [int(value)])
-        elif variable.type == "Boolean":
+        elif kind == "Boolean":
             self.fmu.setBoolean(vr, [bool(value)])
         else:
             raise TypeError(f"{self.name}.{name} is a {variable.type} (allowed: Real, Integer, Boolean)")
@@ -248,7 +360,7 @@ def identical_name_connections(components: list[Component]) -> list[tuple[int, s
                 if i != j:
                     variable = target.variables.get(output.name)
                     if variable is not None and variable.causality == "input":
-                        if variable.type != output.type:
+                        if target.kind(variable) != source.kind(output):
                             raise TypeError(
                                 f"{source.name}.{output.name} -> {target.name}.{output.name}: "
                                 f"types differ ({output.type} -> {variable.type})"
@@ -365,9 +477,9 @@ class System:
         for component in components:
             component.fmu.exitInitializationMode()
 
-        records = [(c, [v.valueReference for v in c.outputs()], [v.type for v in c.outputs()]) for c in components]
+        records = [(c, [v.valueReference for v in c.outputs()], [c.kind(v) for v in c.outputs()]) for c in components]
         columns = [f"{c.name}.{v.name}" for c in components for v in c.outputs()]
-        kinds = [v.type for c in components for v in c.outputs()]
+        kinds = [c.kind(v) for c in components for v in c.outputs()]
         results = Results(columns, kinds, [])
 
         def record(time: float) -> None:
@@ -419,7 +531,13 @@ class System:
             except FMICallException as error:
                 component = components[current if current is not None else 0]
                 results.failure = StepFailure(
-                    component.name, time, STATUS_NAMES[error.status], component.last_message()
+                    component.name, time, component.status_name(error.status), component.last_message()
+                )
+                return results
+            except EarlyStop as stop:
+                component = components[current]
+                results.failure = StepFailure(
+                    component.name, time, "fmi3OK", f"{stop.reason}: {component.last_message()}"
                 )
                 return results
             done = n + 1

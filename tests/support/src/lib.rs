@@ -97,8 +97,9 @@ pub fn toy_library(omit_do_step: bool) -> PathBuf {
 }
 
 /// The modelDescription.xml of the FMI 3.0 toy FMU (`toy_fmu3.c`) with model identifier `id`:
-/// the variables of [`toy_model_description`] with the same value references, and the two
-/// parameters of FMI 3.0's step outcomes (`return_early_at`, `terminate_at`).
+/// the variables of [`toy_model_description`] with the same value references, the two
+/// parameters of FMI 3.0's step outcomes (`return_early_at`, `terminate_at`), and the independent
+/// variable FMI 3.0 requires (`time`).
 pub fn toy3_model_description(id: &str, units: &ToyUnits) -> String {
     format!(
         r#"<?xml version="1.0" encoding="UTF-8"?>
@@ -122,10 +123,13 @@ pub fn toy3_model_description(id: &str, units: &ToyUnits) -> String {
     <String name="label" valueReference="8" causality="parameter" variability="fixed"><Start value="toy"/></String>
     <Float64 name="return_early_at" valueReference="9" causality="parameter" variability="fixed" start="1e300"/>
     <Float64 name="terminate_at" valueReference="10" causality="parameter" variability="fixed" start="1e300"/>
+    <Float64 name="time" valueReference="11" causality="independent"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="1" dependencies="0 7"/>
     <Output valueReference="6" dependencies=""/>
+    <InitialUnknown valueReference="1" dependencies="0 7"/>
+    <InitialUnknown valueReference="6" dependencies=""/>
   </ModelStructure>
 </fmiModelDescription>
 "#,

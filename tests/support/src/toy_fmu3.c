@@ -11,6 +11,7 @@
  *     fmi3OK with earlyReturn = true and lastSuccessfulTime = return_early_at
  *  10 terminate_at (Float64 parameter, s): a step ending after it completes, returning fmi3OK with
  *     terminateSimulation = true
+ *  11 time (the independent variable, s)
  * Only the functions the master calls are real; the rest of FMI 3.0's functions are exported
  * (an FMU must export them all) and return fmi3Error.
  */
@@ -101,7 +102,7 @@ EXPORT fmi3Status fmi3Reset(fmi3Instance c) { Toy *t = (Toy *)c; t->s.time = 0; 
 static double *real_ref(Toy *t, fmi3ValueReference vr) {
     switch (vr) { case 0: return &t->s.u; case 1: return &t->s.y; case 2: return &t->s.k;
                   case 3: return &t->s.c; case 4: return &t->s.fail_at; case 9: return &t->s.return_early_at;
-                  case 10: return &t->s.terminate_at; default: return NULL; }
+                  case 10: return &t->s.terminate_at; case 11: return &t->s.time; default: return NULL; }
 }
 static int32_t *int_ref(Toy *t, fmi3ValueReference vr) {
     switch (vr) { case 5: return &t->s.fail_status; case 6: return &t->s.steps; default: return NULL; }
@@ -114,7 +115,7 @@ EXPORT fmi3Status fmi3GetFloat64(fmi3Instance c, const fmi3ValueReference vr[], 
 }
 EXPORT fmi3Status fmi3SetFloat64(fmi3Instance c, const fmi3ValueReference vr[], size_t n, const double v[], size_t m) {
     Toy *t = (Toy *)c; CHECK_SIZES(t, n, m);
-    for (size_t i = 0; i < n; i++) { double *p = real_ref(t, vr[i]); if (!p || vr[i] == 1) { LOG(t, ERROR, "logStatusError", "cannot set Float64 vr %u", vr[i]); return ERROR; } *p = v[i]; }
+    for (size_t i = 0; i < n; i++) { double *p = real_ref(t, vr[i]); if (!p || vr[i] == 1 || vr[i] == 11) { LOG(t, ERROR, "logStatusError", "cannot set Float64 vr %u", vr[i]); return ERROR; } *p = v[i]; }
     return OK;
 }
 EXPORT fmi3Status fmi3GetInt32(fmi3Instance c, const fmi3ValueReference vr[], size_t n, int32_t v[], size_t m) {

@@ -461,6 +461,14 @@ mod tests {
                 "variable `u` (line 15): start = inf is not a finite number (a Real start value must be finite)"
             ]
         );
+        let md = GOOD.replace(
+            r#"<Float64 name="time" valueReference="0" causality="independent"/>"#,
+            "",
+        );
+        assert_eq!(
+            problems(&md),
+            ["FMI 3.0 needs exactly one variable with causality independent (found: none)"]
+        );
         let md = GOOD.replace(r#"start="1.5""#, r#"start="one""#);
         let message = ModelDescription::parse(&md, "m.xml")
             .unwrap_err()
