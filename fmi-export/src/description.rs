@@ -4,7 +4,7 @@
 use crate::logging::{Category, LOG_ALL, LOG_ALL_DESCRIPTION};
 use crate::model::{Model, ModelInfo};
 use crate::units::Unit;
-use crate::variables::{Causality, Initial, Kind, Variable};
+use crate::variables::{Causality, DirectInputs, Initial, Kind, Variable};
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use std::io;
@@ -23,6 +23,9 @@ pub struct Described<M> {
     pub info: ModelInfo,
     /// The table; value reference = index.
     pub variables: Vec<Variable<M>>,
+    /// Per value reference: the value references of the inputs the variable reads directly,
+    /// ascending (empty for every variable that is not an output).
+    pub direct_inputs: Vec<Vec<u32>>,
     xml: String,
     guid: String,
 }
@@ -33,16 +36,20 @@ impl<M: Model> Described<M> {
         let info = M::info();
         let variables = M::variables();
         check_table(&info, &variables)?;
+        let direct_inputs = resolve_direct_inputs(&variables)?;
         let defaults = M::new();
-        let unguided = write_xml(&info, &variables, &defaults, "").map_err(|e| e.to_string())?;
+        let unguided = write_xml(&info, &variables, &direct_inputs, &defaults, "")
+            .map_err(|e| e.to_string())?;
         let guid = format!(
             "{{{}}}",
             uuid::Uuid::new_v5(&guid_namespace(), unguided.as_bytes())
         );
-        let xml = write_xml(&info, &variables, &defaults, &guid).map_err(|e| e.to_string())?;
+        let xml = write_xml(&info, &variables, &direct_inputs, &defaults, &guid)
+            .map_err(|e| e.to_string())?;
         Ok(Described {
             info,
             variables,
+            direct_inputs,
             xml,
             guid,
         })
@@ -132,6 +139,44 @@ fn check_table<M>(info: &ModelInfo, variables: &[Variable<M>]) -> Result<(), Str
     Ok(())
 }
 
+/// The value references of the inputs each output reads directly (see [`DirectInputs`]); `Err`
+/// names an output that declares something other than an input of the table.
+fn resolve_direct_inputs<M>(variables: &[Variable<M>]) -> Result<Vec<Vec<u32>>, String> {
+    let inputs: Vec<u32> = (0..variables.len())
+        .filter(|&i| variables[i].causality == Causality::Input)
+        .map(|i| i as u32)
+        .collect();
+    variables
+        .iter()
+        .map(|v| {
+            if v.causality != Causality::Output {
+                return Ok(Vec::new());
+            }
+            let DirectInputs::Only(names) = &v.direct_inputs else {
+                return Ok(inputs.clone());
+            };
+            let mut vrs = names
+                .iter()
+                .map(|name| {
+                    inputs
+                        .iter()
+                        .copied()
+                        .find(|&i| variables[i as usize].name == *name)
+                        .ok_or_else(|| {
+                            format!(
+                                "output \"{}\" depends on \"{name}\", which is not an input of the table",
+                                v.name
+                            )
+                        })
+                })
+                .collect::<Result<Vec<u32>, String>>()?;
+            vrs.sort_unstable();
+            vrs.dedup();
+            Ok(vrs)
+        })
+        .collect()
+}
+
 /// Format a Real attribute: shortest text that reads back as the same f64.
 fn real(x: f64) -> Result<String, io::Error> {
     if !x.is_finite() {
@@ -178,6 +223,7 @@ type XmlWriter = Writer<Vec<u8>>;
 fn write_xml<M>(
     info: &ModelInfo,
     variables: &[Variable<M>],
+    direct_inputs: &[Vec<u32>],
     defaults: &M,
     guid: &str,
 ) -> io::Result<String> {
@@ -190,7 +236,7 @@ fn write_xml<M>(
     w.write_event(Event::Empty(default_experiment_element(info)?))?;
     write_vendor_annotations(&mut w, info)?;
     write_model_variables(&mut w, variables, defaults)?;
-    write_model_structure(&mut w, variables)?;
+    write_model_structure(&mut w, variables, direct_inputs)?;
     w.write_event(Event::End(BytesEnd::new("fmiModelDescription")))?;
     let mut text = String::from_utf8(w.into_inner())
         .map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))?;
@@ -400,22 +446,41 @@ fn type_element<M>(v: &Variable<M>, defaults: &M) -> io::Result<BytesStart<'stat
     Ok(ty)
 }
 
-/// Outputs: every output. InitialUnknowns: outputs with initial approx/calculated and every
-/// calculatedParameter (FMI 2.0 section 2.2.8), ascending index. No `dependencies` attribute: the
-/// standard then assumes dependence on every known, which is true of a feed-through model.
-fn write_model_structure<M>(w: &mut XmlWriter, variables: &[Variable<M>]) -> io::Result<()> {
+/// Outputs: every output, with the inputs it reads directly. InitialUnknowns: outputs with initial
+/// approx/calculated and every calculatedParameter (FMI 2.0 section 2.2.8), with what they may
+/// depend on during initialisation: their direct inputs and every parameter. Ascending index;
+/// every dependency of kind `dependent` (no particular structure: the FMUs' outputs are nonlinear).
+fn write_model_structure<M>(
+    w: &mut XmlWriter,
+    variables: &[Variable<M>],
+    direct_inputs: &[Vec<u32>],
+) -> io::Result<()> {
     w.write_event(Event::Start(BytesStart::new("ModelStructure")))?;
-    let indices = |keep: &dyn Fn(&Variable<M>) -> bool| -> Vec<usize> {
-        (0..variables.len())
-            .filter(|&i| keep(&variables[i]))
-            .collect()
-    };
-    let outputs = indices(&|v| v.causality == Causality::Output);
-    let initial_unknowns = indices(&|v| {
-        (v.causality == Causality::Output
-            && matches!(v.initial, Some(Initial::Approx | Initial::Calculated)))
-            || v.causality == Causality::CalculatedParameter
-    });
+    let parameters: Vec<u32> = (0..variables.len())
+        .filter(|&i| variables[i].causality == Causality::Parameter)
+        .map(|i| i as u32)
+        .collect();
+    let outputs: Vec<(usize, Vec<u32>)> = (0..variables.len())
+        .filter(|&i| variables[i].causality == Causality::Output)
+        .map(|i| (i, direct_inputs[i].clone()))
+        .collect();
+    let initial_unknowns: Vec<(usize, Vec<u32>)> = (0..variables.len())
+        .filter_map(|i| {
+            let v = &variables[i];
+            let unknown = (v.causality == Causality::Output
+                && matches!(v.initial, Some(Initial::Approx | Initial::Calculated)))
+                || v.causality == Causality::CalculatedParameter;
+            unknown.then(|| {
+                let mut knowns: Vec<u32> = direct_inputs[i]
+                    .iter()
+                    .chain(&parameters)
+                    .copied()
+                    .collect();
+                knowns.sort_unstable();
+                (i, knowns)
+            })
+        })
+        .collect();
     for (element, list) in [
         ("Outputs", &outputs),
         ("InitialUnknowns", &initial_unknowns),
@@ -424,9 +489,15 @@ fn write_model_structure<M>(w: &mut XmlWriter, variables: &[Variable<M>]) -> io:
             continue;
         }
         w.write_event(Event::Start(BytesStart::new(element)))?;
-        for i in list {
+        for (i, knowns) in list {
             let mut u = BytesStart::new("Unknown");
             u.push_attribute(("index", (i + 1).to_string().as_str()));
+            let indices: Vec<String> = knowns.iter().map(|vr| (vr + 1).to_string()).collect();
+            u.push_attribute(("dependencies", indices.join(" ").as_str()));
+            u.push_attribute((
+                "dependenciesKind",
+                vec!["dependent"; knowns.len()].join(" ").as_str(),
+            ));
             w.write_event(Event::Empty(u))?;
         }
         w.write_event(Event::End(BytesEnd::new(element)))?;
@@ -440,7 +511,10 @@ fn write_model_structure<M>(w: &mut XmlWriter, variables: &[Variable<M>]) -> io:
 /// `Err` says how they differ and how to regenerate.
 pub fn check_model_description_file<M: Model>(path: &std::path::Path) -> Result<(), String> {
     let described = Described::<M>::try_new()?;
-    let code = described.model_description_xml();
+    check_text_file(path, described.model_description_xml())
+}
+
+fn check_text_file(path: &std::path::Path, code: &str) -> Result<(), String> {
     if std::env::var("UPDATE_MODEL_DESCRIPTION").as_deref() == Ok("1") {
         if let Some(dir) = path.parent() {
             std::fs::create_dir_all(dir)
@@ -471,4 +545,55 @@ pub fn check_model_description_file<M: Model>(path: &std::path::Path) -> Result<
         file.lines().nth(first).unwrap_or("<end of file>"),
         code.lines().nth(first).unwrap_or("<end of file>")
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::units;
+
+    struct T;
+
+    fn input(name: &str) -> Variable<T> {
+        Variable::real_input(name, "", units::N, |_: &T| 0.0, |_, _| Ok(()))
+    }
+
+    fn output(name: &str) -> Variable<T> {
+        Variable::real_output(name, "", units::N, |_: &T| 0.0)
+    }
+
+    #[test]
+    fn direct_inputs_resolve_by_name_and_default_to_every_input() {
+        let table = vec![
+            input("u1"),
+            input("u2"),
+            output("y").depends_on(["u2"]),
+            output("z"),
+            output("w").depends_on(Vec::<String>::new()),
+        ];
+        assert_eq!(
+            resolve_direct_inputs(&table).unwrap(),
+            vec![vec![], vec![], vec![1], vec![0, 1], vec![]]
+        );
+    }
+
+    #[test]
+    fn a_dependency_on_what_is_not_an_input_is_refused() {
+        let table = vec![input("u"), output("y"), output("z").depends_on(["y"])];
+        let e = resolve_direct_inputs(&table).unwrap_err();
+        assert!(e.contains("\"z\" depends on \"y\""), "{e}");
+        let e = output("z")
+            .depends_on(["u"])
+            .check_rules()
+            .map(|()| resolve_direct_inputs(&[output("z").depends_on(["nope"])]));
+        assert!(matches!(e, Ok(Err(_))));
+        let mut not_an_output = input("v");
+        not_an_output.direct_inputs = DirectInputs::Only(vec![]);
+        assert!(
+            not_an_output
+                .check_rules()
+                .unwrap_err()
+                .contains("only outputs")
+        );
+    }
 }

@@ -108,7 +108,7 @@ pub use description::{Described, check_model_description_file};
 pub use model::{Context, DefaultExperiment, Experiment, Model, ModelError, ModelInfo};
 pub use state_reader::StateReader;
 pub use status::Status;
-pub use variables::{Causality, Initial, Variability, Variable};
+pub use variables::{Causality, DirectInputs, Initial, Variability, Variable};
 
 /// Generate the 34 `#[no_mangle] extern "C"` FMI 2.0 co-simulation functions for `$model` (a type that
 /// implements [`Model`]). Use once, in the cdylib crate of the FMU.

@@ -192,6 +192,19 @@ pub struct Variable<M> {
     pub initial: Option<Initial>,
     /// Type, attributes and accessors.
     pub kind: Kind<M>,
+    /// For an output: the inputs its value reads directly at the same instant (its direct
+    /// feed-through), as opposed to through the state a step advances.
+    pub direct_inputs: DirectInputs,
+}
+
+/// Which inputs an output reads directly (without a step in between): what `<ModelStructure>`
+/// declares as its `dependencies`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum DirectInputs {
+    /// Every input (the conservative default of an output that declares nothing).
+    All,
+    /// Exactly these inputs, by name (empty: the output depends on the state only).
+    Only(Vec<String>),
 }
 
 /// Causality, variability and `initial` of one kind of variable, as the FMI 2.0 rules pair them.
@@ -239,6 +252,7 @@ impl<M> Variable<M> {
             variability: role.variability,
             initial: role.initial,
             kind,
+            direct_inputs: DirectInputs::All,
         }
     }
 
@@ -399,6 +413,13 @@ impl<M> Variable<M> {
         )
     }
 
+    /// Declare the inputs (by name) this output reads directly; none: it depends on the state only.
+    /// Without this, an output is declared to depend on every input.
+    pub fn depends_on<S: Into<String>>(mut self, inputs: impl IntoIterator<Item = S>) -> Self {
+        self.direct_inputs = DirectInputs::Only(inputs.into_iter().map(Into::into).collect());
+        self
+    }
+
     /// Make a parameter tunable (settable between steps). The model must apply such changes itself.
     pub fn tunable(mut self) -> Self {
         self.variability = Variability::Tunable;
@@ -524,6 +545,9 @@ impl<M> Variable<M> {
                     return err("a local must have an initial attribute");
                 }
             }
+        }
+        if self.causality != C::Output && self.direct_inputs != DirectInputs::All {
+            return err("only outputs declare the inputs they depend on");
         }
         if matches!(self.causality, C::Parameter | C::Input) && !self.kind.has_setter() {
             return err("parameters and inputs need a setter");

@@ -453,11 +453,22 @@ fn model_description_follows_the_table() {
     assert!(xml.contains(r#"name="u" valueReference="5" description="input" causality="input" variability="continuous">"#));
     assert!(xml.contains(r#"causality="output" variability="continuous" initial="calculated">"#));
     assert!(xml.contains(r#"<Real unit="mm"/>"#));
-    // ModelStructure: outputs y, count, positive (indices 7, 8, 9) in both lists.
+    // ModelStructure: outputs y, count, positive (indices 7, 8, 9) in both lists; declaring no
+    // direct inputs, each depends on every input (u, index 6), and during initialisation also on
+    // every parameter (indices 1 to 5).
     let structure = xml.split("<ModelStructure>").nth(1).unwrap();
-    let expected =
-        "<Unknown index=\"7\"/>\n      <Unknown index=\"8\"/>\n      <Unknown index=\"9\"/>";
-    assert_eq!(structure.matches(expected).count(), 2, "{structure}");
+    let outputs = structure.split("<InitialUnknowns>").next().unwrap();
+    let initial = structure.split("<InitialUnknowns>").nth(1).unwrap();
+    for index in 7..=9 {
+        let output =
+            format!(r#"<Unknown index="{index}" dependencies="6" dependenciesKind="dependent"/>"#);
+        assert!(outputs.contains(&output), "{structure}");
+        let initial_unknown = format!(
+            r#"<Unknown index="{index}" dependencies="1 2 3 4 5 6" dependenciesKind="{}"/>"#,
+            ["dependent"; 6].join(" ")
+        );
+        assert!(initial.contains(&initial_unknown), "{structure}");
+    }
     // Only the units used are defined, each with its SI exponents.
     assert!(xml.contains("<Unit name=\"N\">\n      <BaseUnit kg=\"1\" m=\"1\" s=\"-2\"/>"));
     assert!(!xml.contains("<Unit name=\"s\">"));

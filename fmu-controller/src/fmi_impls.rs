@@ -1,7 +1,7 @@
 //! The two controller cores as [`FmiController`]s: identity, parameters, state and diagnostic outputs.
 
 use crate::error::ControllerError;
-use crate::fmi_model::{DiagnosticSpec, FmiController, Identity};
+use crate::fmi_model::{DiagnosticSpec, FmiController, Identity, level_inputs};
 use crate::measurement::Measurement;
 use crate::names::{LEVEL_NAMES, MUSCLE_NAMES};
 use crate::units::MM_S;
@@ -46,23 +46,27 @@ impl FmiController for NeuroFuzzyController {
 
     fn diagnostic_specs() -> Vec<DiagnosticSpec> {
         let mut specs = Vec::new();
-        for m in MUSCLE_NAMES {
+        for (muscle, m) in MUSCLE_NAMES.iter().enumerate() {
+            let level = crate::names::level_of_muscle(muscle);
             specs.push(DiagnosticSpec {
                 name: format!("controller.{m}.r_e"),
                 unit: units::MM,
                 description: format!(
                     "critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle {m}'s controller"
                 ),
+                direct_inputs: level_inputs(level),
             });
             specs.push(DiagnosticSpec {
                 name: format!("controller.{m}.error_integral"),
                 unit: MM_S,
                 description: format!("error integral int(e) dt of muscle {m}'s controller"),
+                direct_inputs: Vec::new(),
             });
             specs.push(DiagnosticSpec {
                 name: format!("controller.{m}.cost"),
                 unit: units::ONE,
                 description: format!("cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle {m}'s controller"),
+                direct_inputs: level_inputs(level),
             });
         }
         specs
@@ -115,13 +119,14 @@ impl FmiController for PidController {
 
     fn diagnostic_specs() -> Vec<DiagnosticSpec> {
         let mut specs = Vec::new();
-        for l in LEVEL_NAMES {
+        for (level, l) in LEVEL_NAMES.iter().enumerate() {
             specs.push(DiagnosticSpec {
                 name: format!("controller.{l}.command"),
                 unit: units::ONE,
                 description: format!(
                     "unclipped command u = Kp e + Ki int(e) + Kd de/dt of level {l} (> 0: right muscle, < 0: left)"
                 ),
+                direct_inputs: level_inputs(level),
             });
             specs.push(DiagnosticSpec {
                 name: format!("controller.{l}.error_integral"),
@@ -129,6 +134,7 @@ impl FmiController for PidController {
                 description: format!(
                     "error integral int(e) dt of level {l} (frozen while saturated)"
                 ),
+                direct_inputs: Vec::new(),
             });
         }
         specs

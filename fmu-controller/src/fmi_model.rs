@@ -40,6 +40,14 @@ pub struct DiagnosticSpec {
     pub unit: Unit,
     /// One line: what it is.
     pub description: String,
+    /// The inputs (by name, e.g. `node.L1.z`) its value reads directly, without a step in between.
+    pub direct_inputs: Vec<String>,
+}
+
+/// The inputs a controller of level `level` (< 5) reads: its node's Z and dZ/dt.
+pub fn level_inputs(level: usize) -> Vec<String> {
+    let node = LEVEL_NAMES[level];
+    vec![format!("node.{node}.z"), format!("node.{node}.z_dot")]
 }
 
 /// What a controller core provides to become an FMU.
@@ -188,20 +196,26 @@ pub fn controller_variables<C: FmiController>() -> Vec<Variable<ControllerFmu<C>
         ));
     }
     for (muscle, name) in MUSCLE_NAMES.iter().enumerate() {
-        v.push(Variable::real_output(
-            format!("muscle.{name}.activation"),
-            format!("activation of muscle {name} in [0, 1], to the plant"),
-            units::ONE,
-            move |m: &ControllerFmu<C>| m.activations[muscle],
-        ));
+        v.push(
+            Variable::real_output(
+                format!("muscle.{name}.activation"),
+                format!("activation of muscle {name} in [0, 1], to the plant"),
+                units::ONE,
+                move |m: &ControllerFmu<C>| m.activations[muscle],
+            )
+            .depends_on(level_inputs(crate::names::level_of_muscle(muscle))),
+        );
     }
     for (k, spec) in C::diagnostic_specs().into_iter().enumerate() {
-        v.push(Variable::real_output(
-            spec.name,
-            spec.description,
-            spec.unit,
-            move |m: &ControllerFmu<C>| m.diagnostics.get(k).copied().unwrap_or(f64::NAN),
-        ));
+        v.push(
+            Variable::real_output(
+                spec.name,
+                spec.description,
+                spec.unit,
+                move |m: &ControllerFmu<C>| m.diagnostics.get(k).copied().unwrap_or(f64::NAN),
+            )
+            .depends_on(spec.direct_inputs),
+        );
     }
     v
 }

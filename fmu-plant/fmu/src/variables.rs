@@ -13,6 +13,9 @@ pub const MM4: Unit = Unit::mechanical("mm4", 0, 4, 0, 0, 1e-12);
 
 type V = Variable<SpinePlant>;
 
+/// What an output that reads no input directly depends on.
+const NO_INPUTS: [&str; 0] = [];
+
 /// A fixed Real parameter bound to one `PlantParams` field.
 macro_rules! param {
     ($name:expr, $desc:expr, $unit:expr, $lo:expr, $hi:expr, |$p:ident| $field:expr) => {
@@ -384,65 +387,95 @@ fn inputs() -> Vec<V> {
     v
 }
 
+/// The outputs read the state only (positions, rates, element forces), the muscle forces also their
+/// activation: the extra loads enter through the step.
 fn outputs() -> Vec<V> {
     let mut v = Vec::new();
     for (i, node) in NODE_NAMES.iter().enumerate() {
-        v.push(V::real_output(
-            format!("node.{node}.x"),
-            format!("Vertical position X of {node} (mm)"),
-            units::MM,
-            move |m: &SpinePlant| m.nodes[i].x_mm,
-        ));
-        v.push(V::real_output(
-            format!("node.{node}.z"),
-            format!("Lateral position Z of {node} (mm, + right)"),
-            units::MM,
-            move |m: &SpinePlant| m.nodes[i].z_mm,
-        ));
-        v.push(V::real_output(
-            format!("node.{node}.theta"),
-            format!("Rotation of {node} (rad, + from +X toward +Z)"),
-            units::RAD,
-            move |m: &SpinePlant| m.nodes[i].theta_rad,
-        ));
-        v.push(V::real_output(
-            format!("node.{node}.x_dot"),
-            format!("Vertical velocity of {node} (mm/s)"),
-            units::MM_PER_S,
-            move |m: &SpinePlant| m.nodes[i].x_dot_mm_per_s,
-        ));
-        v.push(V::real_output(
-            format!("node.{node}.z_dot"),
-            format!("Lateral velocity of {node} (mm/s)"),
-            units::MM_PER_S,
-            move |m: &SpinePlant| m.nodes[i].z_dot_mm_per_s,
-        ));
-        v.push(V::real_output(
-            format!("node.{node}.theta_dot"),
-            format!("Angular velocity of {node} (rad/s)"),
-            units::RAD_PER_S,
-            move |m: &SpinePlant| m.nodes[i].theta_dot_rad_per_s,
-        ));
+        v.push(
+            V::real_output(
+                format!("node.{node}.x"),
+                format!("Vertical position X of {node} (mm)"),
+                units::MM,
+                move |m: &SpinePlant| m.nodes[i].x_mm,
+            )
+            .depends_on(NO_INPUTS),
+        );
+        v.push(
+            V::real_output(
+                format!("node.{node}.z"),
+                format!("Lateral position Z of {node} (mm, + right)"),
+                units::MM,
+                move |m: &SpinePlant| m.nodes[i].z_mm,
+            )
+            .depends_on(NO_INPUTS),
+        );
+        v.push(
+            V::real_output(
+                format!("node.{node}.theta"),
+                format!("Rotation of {node} (rad, + from +X toward +Z)"),
+                units::RAD,
+                move |m: &SpinePlant| m.nodes[i].theta_rad,
+            )
+            .depends_on(NO_INPUTS),
+        );
+        v.push(
+            V::real_output(
+                format!("node.{node}.x_dot"),
+                format!("Vertical velocity of {node} (mm/s)"),
+                units::MM_PER_S,
+                move |m: &SpinePlant| m.nodes[i].x_dot_mm_per_s,
+            )
+            .depends_on(NO_INPUTS),
+        );
+        v.push(
+            V::real_output(
+                format!("node.{node}.z_dot"),
+                format!("Lateral velocity of {node} (mm/s)"),
+                units::MM_PER_S,
+                move |m: &SpinePlant| m.nodes[i].z_dot_mm_per_s,
+            )
+            .depends_on(NO_INPUTS),
+        );
+        v.push(
+            V::real_output(
+                format!("node.{node}.theta_dot"),
+                format!("Angular velocity of {node} (rad/s)"),
+                units::RAD_PER_S,
+                move |m: &SpinePlant| m.nodes[i].theta_dot_rad_per_s,
+            )
+            .depends_on(NO_INPUTS),
+        );
     }
     for (k, muscle) in MUSCLE_NAMES.iter().enumerate() {
-        v.push(V::real_output(
-            format!("muscle.{muscle}.force"),
-            format!("Tension of muscle {muscle} (N, >= 0; Eq. 1)"),
-            units::N,
-            move |m: &SpinePlant| m.loads().muscles[k].force_n,
-        ));
-        v.push(V::real_output(
-            format!("muscle.{muscle}.length"),
-            format!("Length of muscle {muscle} from origin to insertion node (mm)"),
-            units::MM,
-            move |m: &SpinePlant| m.loads().muscles[k].length_mm,
-        ));
-        v.push(V::real_output(
-            format!("muscle.{muscle}.velocity"),
-            format!("Lengthening velocity of muscle {muscle} (mm/s, > 0 lengthening)"),
-            units::MM_PER_S,
-            move |m: &SpinePlant| m.loads().muscles[k].velocity_mm_per_s,
-        ));
+        v.push(
+            V::real_output(
+                format!("muscle.{muscle}.force"),
+                format!("Tension of muscle {muscle} (N, >= 0; Eq. 1)"),
+                units::N,
+                move |m: &SpinePlant| m.loads().muscles[k].force_n,
+            )
+            // Eq. 1: the tension is the activation times the force curves at the current state.
+            .depends_on([format!("muscle.{muscle}.activation")]),
+        );
+        v.push(
+            V::real_output(
+                format!("muscle.{muscle}.length"),
+                format!("Length of muscle {muscle} from origin to insertion node (mm)"),
+                units::MM,
+                move |m: &SpinePlant| m.loads().muscles[k].length_mm,
+            )
+            .depends_on(NO_INPUTS),
+        );
+        v.push(
+            V::real_output(
+                format!("muscle.{muscle}.velocity"),
+                format!("Lengthening velocity of muscle {muscle} (mm/s, > 0 lengthening)"),
+                units::MM_PER_S,
+                move |m: &SpinePlant| m.loads().muscles[k].velocity_mm_per_s,
+            )
+            .depends_on(NO_INPUTS),
+        );
     }
     for (s, segment) in SEGMENT_NAMES.iter().enumerate() {
         let seg = segment.replace('-', "_");
@@ -451,7 +484,8 @@ fn outputs() -> Vec<V> {
             format!("Compression at the lower end of segment {segment}, along its deformed chord (N, + compressive)"),
             units::N,
             move |m: &SpinePlant| m.loads().segments[s].compression_n,
-        ));
+        )
+        .depends_on(NO_INPUTS));
         v.push(V::real_output(
             format!("segment.{seg}.shear"),
             format!(
@@ -459,7 +493,8 @@ fn outputs() -> Vec<V> {
             ),
             units::N,
             move |m: &SpinePlant| m.loads().segments[s].shear_n,
-        ));
+        )
+        .depends_on(NO_INPUTS));
         v.push(V::real_output(
             format!("segment.{seg}.moment"),
             format!(
@@ -467,13 +502,19 @@ fn outputs() -> Vec<V> {
             ),
             units::N_MM,
             move |m: &SpinePlant| m.loads().segments[s].moment_nmm,
-        ));
-        v.push(V::real_output(
-            format!("segment.{seg}.follower_angle"),
-            format!("Follower-load angle atan(|shear| / compression) of segment {segment} (deg)"),
-            units::DEG,
-            move |m: &SpinePlant| m.loads().segments[s].follower_angle_deg,
-        ));
+        )
+        .depends_on(NO_INPUTS));
+        v.push(
+            V::real_output(
+                format!("segment.{seg}.follower_angle"),
+                format!(
+                    "Follower-load angle atan(|shear| / compression) of segment {segment} (deg)"
+                ),
+                units::DEG,
+                move |m: &SpinePlant| m.loads().segments[s].follower_angle_deg,
+            )
+            .depends_on(NO_INPUTS),
+        );
     }
     v
 }

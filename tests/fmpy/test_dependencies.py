@@ -1,0 +1,139 @@
+"""The output dependencies each FMU declares in <ModelStructure> are the ones it has, found by probing.
+
+After initialisation (and a short warm-up that makes every dependency observable, see `WARM_UP`),
+each input is changed alone, up and down, with no step in between, and every output is read again:
+an output that changed depends directly on that input. The observed sets must equal the declared
+`dependencies` of <ModelStructure><Outputs>, both ways: a declared dependency that never shows is as
+much a failure as an undeclared one that does.
+"""
+
+from __future__ import annotations
+
+import shutil
+
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+LEVELS = ["L1", "L2", "L3", "L4", "L5"]
+TARGET_Z_MM = [10.0, 6.2, 3.0, 1.7, 0.4]
+STEP_S = 1e-3
+
+
+def probe_deltas(name: str) -> list[float]:
+    """The changes tried on input `name`: small against its range, large against round-off. Within
+    the critic's error limit (0.5 mm) and its rate scale for the controllers' node inputs, so that
+    the saturation of the critic signals cannot hide a dependency."""
+    if name.endswith(".activation"):
+        return [0.2, -0.2]
+    if name.endswith(".z"):
+        return [0.05, -0.05]
+    if name.endswith(".z_dot"):
+        return [0.5, -0.5]
+    if name.startswith("load."):
+        return [50.0, -50.0]
+    raise AssertionError(f"no probe step for input {name}: add one")
+
+
+def set_node_offsets(fmu, vrs, offset_mm: float, rate_mm_per_s: float):
+    for i, level in enumerate(LEVELS):
+        fmu.setReal([vrs[f"node.{level}.z"]], [TARGET_Z_MM[i] + offset_mm])
+        fmu.setReal([vrs[f"node.{level}.z_dot"]], [rate_mm_per_s])
+
+
+def warm_up_controller(fmu, vrs, time_s: float) -> float:
+    """Error and error rate toward one side, then the other, so that both muscles of every level
+    have learnt weights on rules of both inputs (the neuro-fuzzy weights start at zero: before
+    learning every activation is 0 whatever the inputs); then a probe point on target, where the
+    rules both sides learnt overlap."""
+    for offset, rate in ((0.3, 1.0), (-0.3, -1.0)):
+        set_node_offsets(fmu, vrs, offset, rate)
+        for _ in range(300):
+            fmu.doStep(currentCommunicationPoint=time_s, communicationStepSize=STEP_S)
+            time_s += STEP_S
+    set_node_offsets(fmu, vrs, 0.0, 0.1)
+    return time_s
+
+
+def warm_up_plant(fmu, vrs, time_s: float) -> float:
+    """A few steps with the muscles on, so that the state (and the muscles' velocities) is not the
+    reference one; activations back at 0.3 for the probe (not at a clamp bound)."""
+    muscles = [n for n in vrs if n.endswith(".activation")]
+    for name in muscles:
+        fmu.setReal([vrs[name]], [0.3])
+    for _ in range(20):
+        fmu.doStep(currentCommunicationPoint=time_s, communicationStepSize=STEP_S)
+        time_s += STEP_S
+    return time_s
+
+
+WARM_UP = {
+    "SpinePlant": warm_up_plant,
+    "NeuroFuzzyController": warm_up_controller,
+    # At the start values every level sits on its target at rest with a zero integral: u = 0, so
+    # the up and down probes each switch on one side.
+    "PidController": lambda fmu, vrs, time_s: time_s,
+}
+
+
+def declared_dependencies(md) -> dict[str, set[str]]:
+    declared = {}
+    for unknown in md.outputs:
+        assert unknown.dependencies is not None, f"{unknown.variable.name} declares no dependencies"
+        assert unknown.dependenciesKind == ["dependent"] * len(unknown.dependencies)
+        declared[unknown.variable.name] = {v.name for v in unknown.dependencies}
+    return declared
+
+
+def observed_dependencies(fmu, inputs, outputs, vrs) -> dict[str, set[str]]:
+    out_vrs = [vrs[n] for n in outputs]
+    base = fmu.getReal(out_vrs)
+    observed = {n: set() for n in outputs}
+    for name in inputs:
+        (start,) = fmu.getReal([vrs[name]])
+        for delta in probe_deltas(name):
+            fmu.setReal([vrs[name]], [start + delta])
+            changed = fmu.getReal(out_vrs)
+            for out, a, b in zip(outputs, base, changed):
+                if a != b:
+                    observed[out].add(name)
+        fmu.setReal([vrs[name]], [start])
+        assert fmu.getReal(out_vrs) == base, f"outputs not restored after resetting {name}"
+    return observed
+
+
+def test_declared_output_dependencies_are_the_probed_ones(model_id, packaged_fmu):
+    assert model_id in WARM_UP, f"{model_id}: add its warm-up to WARM_UP"
+    path = packaged_fmu
+    md = read_model_description(str(path))
+    vrs = {v.name: v.valueReference for v in md.modelVariables}
+    inputs = [v.name for v in md.modelVariables if v.causality == "input"]
+    outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+    declared = declared_dependencies(md)
+    assert set(declared) == set(outputs)
+    unzipped = extract(str(path))
+    fmu = FMU2Slave(
+        guid=md.guid,
+        unzipDirectory=unzipped,
+        modelIdentifier=md.coSimulation.modelIdentifier,
+        instanceName="probe",
+    )
+    try:
+        fmu.instantiate()
+        fmu.setupExperiment(startTime=0.0)
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        WARM_UP[model_id](fmu, vrs, 0.0)
+        observed = observed_dependencies(fmu, inputs, outputs, vrs)
+        fmu.terminate()
+        fmu.freeInstance()
+    finally:
+        shutil.rmtree(unzipped, ignore_errors=True)
+    undeclared = {o: sorted(observed[o] - declared[o]) for o in outputs if observed[o] - declared[o]}
+    unseen = {o: sorted(declared[o] - observed[o]) for o in outputs if declared[o] - observed[o]}
+    assert not undeclared, f"{model_id}: outputs change with inputs they do not declare: {undeclared}"
+    assert not unseen, f"{model_id}: declared dependencies that probing never shows: {unseen}"
+    # The point of the declarations: the plant's node outputs, which a master feeds back to the
+    # controller, do not depend on any input (no algebraic loop through the controller).
+    if model_id == "SpinePlant":
+        assert all(not declared[o] for o in outputs if o.startswith("node."))
+        assert declared["muscle.L1_left.force"] == {"muscle.L1_left.activation"}
