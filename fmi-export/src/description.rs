@@ -86,6 +86,7 @@ impl<M> Described<M> {
     }
 
     /// The variable with value reference `vr`.
+    #[inline]
     pub fn variable(&self, vr: u32) -> Option<&Variable<M>> {
         self.variables.get(vr as usize)
     }

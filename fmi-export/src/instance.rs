@@ -251,24 +251,36 @@ impl<M: Model> Instance<M> {
         self.attach()
     }
 
+    #[inline]
     fn variable(&self, vr: u32, expected: ScalarType) -> Result<&'static Variable<M>, ModelError> {
         let description: &'static Described<M> = self.description;
-        let v = description.variable(vr).ok_or_else(|| {
-            ModelError::error(format!(
+        match description.variable(vr) {
+            Some(v) if v.kind.scalar_type() == expected => Ok(v),
+            found => Err(Self::wrong_reference(description, vr, found, expected)),
+        }
+    }
+
+    /// Why [`Instance::variable`] refuses `vr` (off the per-call path).
+    #[cold]
+    #[inline(never)]
+    fn wrong_reference(
+        description: &Described<M>,
+        vr: u32,
+        found: Option<&Variable<M>>,
+        expected: ScalarType,
+    ) -> ModelError {
+        match found {
+            None => ModelError::error(format!(
                 "unknown value reference {vr}; this FMU has value references 0..={}",
                 description.variables.len().saturating_sub(1)
-            ))
-        })?;
-        let actual = v.kind.scalar_type();
-        if actual != expected {
-            return Err(ModelError::error(format!(
+            )),
+            Some(v) => ModelError::error(format!(
                 "value reference {vr} is the {} variable \"{}\", not a {} variable",
-                actual.name(),
+                v.kind.scalar_type().name(),
                 v.name,
                 expected.name()
-            )));
+            )),
         }
-        Ok(v)
     }
 
     fn prepare_get(&mut self) -> CallResult {
@@ -333,6 +345,7 @@ impl<M: Model> Instance<M> {
         Ok((status, self.strings.iter().map(|s| s.as_ptr()).collect()))
     }
 
+    #[inline]
     fn settable(&self, vr: u32, ty: ScalarType) -> Result<&'static Variable<M>, ModelError> {
         let v = self.variable(vr, ty)?;
         v.settable_in(self.adapter.lifecycle)

@@ -159,6 +159,7 @@ impl ScalarType {
 
 impl<M> Kind<M> {
     /// The scalar type.
+    #[inline]
     pub fn scalar_type(&self) -> ScalarType {
         match self {
             Kind::Real { .. } => ScalarType::Real,
@@ -168,6 +169,7 @@ impl<M> Kind<M> {
         }
     }
 
+    #[inline]
     fn has_setter(&self) -> bool {
         match self {
             Kind::Real { set, .. } => set.is_some(),
@@ -457,37 +459,46 @@ impl<M> Variable<M> {
     }
 
     /// Whether the standard lets this variable be set in `state` (FMI 2.0 CS, section 4.2.4).
+    #[inline]
     pub fn settable_in(&self, state: Lifecycle) -> Result<(), String> {
-        if !self.kind.has_setter() {
-            return Err(format!(
-                "variable \"{}\" (causality {}) cannot be set",
-                self.name,
-                self.causality.name()
-            ));
-        }
-        let ok = match state {
-            Lifecycle::Instantiated | Lifecycle::InitializationMode => {
-                self.variability != Variability::Constant && self.has_start()
-            }
-            Lifecycle::StepComplete => {
-                self.causality == Causality::Input
-                    || (self.causality == Causality::Parameter
-                        && self.variability == Variability::Tunable)
-            }
-            _ => false,
-        };
+        let ok = self.kind.has_setter()
+            && match state {
+                Lifecycle::Instantiated | Lifecycle::InitializationMode => {
+                    self.variability != Variability::Constant && self.has_start()
+                }
+                Lifecycle::StepComplete => {
+                    self.causality == Causality::Input
+                        || (self.causality == Causality::Parameter
+                            && self.variability == Variability::Tunable)
+                }
+                _ => false,
+            };
         if ok {
             Ok(())
         } else {
-            Err(format!(
-                "variable \"{}\" (causality {}, variability {}) cannot be set in state {}: {}",
-                self.name,
-                self.causality.name(),
-                self.variability.name(),
-                state,
-                "after initialisation only inputs and tunable parameters can be set"
-            ))
+            Err(self.not_settable_message(state))
         }
+    }
+
+    /// Why [`Variable::settable_in`] refuses `state` (off the per-step path).
+    #[cold]
+    #[inline(never)]
+    fn not_settable_message(&self, state: Lifecycle) -> String {
+        if !self.kind.has_setter() {
+            return format!(
+                "variable \"{}\" (causality {}) cannot be set",
+                self.name,
+                self.causality.name()
+            );
+        }
+        format!(
+            "variable \"{}\" (causality {}, variability {}) cannot be set in state {}: {}",
+            self.name,
+            self.causality.name(),
+            self.variability.name(),
+            state,
+            "after initialisation only inputs and tunable parameters can be set"
+        )
     }
 
     /// Check the causality/variability/initial combination and the attributes against the FMI 2.0
