@@ -3,7 +3,8 @@
 //!
 //! 1. The master's own cost per communication step, with FMU compute excluded: a Jacobi run of
 //!    two trivial C FMUs (`tests/support/src/toy_fmu.c` of the `test-support` crate, two
-//!    connections with a unit conversion) minus the same FMI calls (2 × get, 2 × set, 2 × DoStep per step) made directly in a loop.
+//!    connections with a unit conversion) minus the same FMI calls (2 × get, 2 × set, 2 × DoStep per step) made directly in a loop;
+//!    the same with the toy's FMI 3.0 twin (`toy_fmu3.c`).
 //!    Target: < 2 µs per step.
 //! 2. If `dist/SpinePlant.fmu` and `dist/NeuroFuzzyController.fmu` exist: one 20 s case at 1 ms
 //!    (20 000 steps, outputs recorded every 10 steps in memory), wall time. Target: < 0.2 s.
@@ -17,7 +18,7 @@ use fmi_master::fmi::{Fmu, NullSink, Status};
 use fmi_master::master::{Algorithm, Experiment, Simulation};
 use fmi_master::results::{NoResults, Table};
 use fmi_master::ssp::{Component, System, Wiring};
-use test_support::toy_loop_system;
+use test_support::{ToyStandard, toy_loop_system_of};
 
 const STEPS: usize = 200_000;
 
@@ -124,15 +125,20 @@ fn spine_case(dist: &Path, algorithm: Algorithm) -> Option<(f64, f64)> {
 
 fn main() {
     // `cargo bench` passes `--bench`; nothing else is taken from the command line.
-    let system = toy_loop_system("bench");
-    let master = master_per_step(&system);
-    let direct = direct_calls_per_step(&system);
-    println!(
-        "master per step, toy FMUs, Jacobi, 2 connections: total {:.3} µs, same FMI calls direct {:.3} µs, master's own cost {:.3} µs (target < 2 µs)",
-        master * 1e6,
-        direct * 1e6,
-        (master - direct) * 1e6
-    );
+    for (standards, label) in [
+        ((ToyStandard::Fmi2, ToyStandard::Fmi2), "FMI 2.0"),
+        ((ToyStandard::Fmi3, ToyStandard::Fmi3), "FMI 3.0"),
+    ] {
+        let system = toy_loop_system_of(&format!("bench-{label}"), standards.0, standards.1);
+        let master = master_per_step(&system);
+        let direct = direct_calls_per_step(&system);
+        println!(
+            "master per step, {label} toy FMUs, Jacobi, 2 connections: total {:.3} µs, same FMI calls direct {:.3} µs, master's own cost {:.3} µs (target < 2 µs)",
+            master * 1e6,
+            direct * 1e6,
+            (master - direct) * 1e6
+        );
+    }
     let dist = Path::new(env!("CARGO_MANIFEST_DIR")).join("../dist");
     for algorithm in [Algorithm::Jacobi, Algorithm::GaussSeidel { order: None }] {
         if let Some((setup, run)) = spine_case(&dist, algorithm.clone()) {

@@ -8,7 +8,7 @@ fmi3EnterInitializationMode (FMI 3.0 has no SetupExperiment), Float64 / Int32 / 
 / Integer / Boolean, and an fmi3DoStep that returns early or asks to terminate ending the run as a
 failed step does (status fmi3OK, the reason saying which).
 
-What "exactly" means (read from `harness/src/master/{simulation,exchange,recording,experiment,
+What "exactly" means (read from `fmi-master/src/master/{simulation,exchange,recording,experiment,
 order}.rs` and `harness/src/cli/run.rs`):
 
 - Set-up, for every component in declaration order: fmi2Instantiate (loggingOn = true), then
