@@ -146,7 +146,8 @@ def markdown(summary: dict) -> str:
                              f"column ({fit['method']}, {fit['evaluations']} runs): {offsets}"
                              f"{' (at the bound: ' + ', '.join(bound) + ')' if bound else ''}. There the largest difference "
                              f"from the paper is {worst[1]:+.1f} N ({worst[0]}); the column is reproduced to its printed "
-                             f"digit: {'yes' if fit['reproduced'] else 'no'}.")
+                             f"digit: {'yes' if fit['reproduced'] else 'no'}. Model − paper there (N): "
+                             + ", ".join(f"{n} {d:+.1f}" for n, d in fit["differences"].items()) + ".")
             lines.append("")
     return "\n".join(lines)
 
@@ -178,7 +179,8 @@ def figure(summary: dict, path) -> None:
             if j == 0:
                 ax.set_ylabel(f"{quantity} (N)")
             ax.grid(alpha=0.3)
-    axes[0][0].legend(fontsize=7)
+    with_paper = next((j for j, e in enumerate(cases) if "published" in e["loads"][0]), 0)
+    axes[0][with_paper].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)

@@ -49,9 +49,10 @@ THROUGHPUT_BASE_SAMPLES = 2
 """Base samples of the throughput measurement: 2·(12 + 2) = 28 co-simulations of the transient
 sensitivity study."""
 
-THROUGHPUT_STOP_S = 1.0
-"""Simulated time of each throughput sample (s): a third of the study's, so that the measurement
-(run twice: serially and on the cluster) costs less than the study itself."""
+THROUGHPUT_STOP_S = 3.0
+"""Simulated time of each throughput sample (s): the transient study's own. With 1 s samples the
+cluster's fixed costs (each worker unpacks the FMUs for its first sample) hid its parallelism:
+measured on the shared machine, 1.31 samples/s serially against 0.79 on two workers."""
 
 
 def load(name: str, quick: bool, dist: Path | None) -> Spec:
@@ -84,11 +85,30 @@ def loads_at(spec: Spec, case: int, offsets_mm) -> dict | None:
     return result["outputs"] if result["status"] == "ok" else None
 
 
-def fit_published(spec: Spec, case: int, start_mm: list[float]) -> dict:
+def best_grid_offsets(rows: list[dict], case: int) -> list[float] | None:
+    """The offsets (mm) of the band study's completed sample of `case` closest to the paper's
+    column, by the fit's weighted norm; None without a published column or a completed sample."""
+    from ..paper import TABLE3_CONTROL
+
+    published = TABLE3_CONTROL.get(case)
+    done = band.case_rows(rows, case)
+    if published is None or not done:
+        return None
+
+    def misfit(row):
+        return sum(((row[band.output_name(q, seg)] - published[q][k]) / TABLE3_PRINTED_RESOLUTION_N[q]) ** 2
+                   for q in band.QUANTITIES for k, seg in enumerate(SEGMENTS))
+
+    best = min(done, key=misfit)
+    return [best[o] for o in band.OFFSETS]
+
+
+def fit_published(spec: Spec, case: int, starts_mm: list[list[float]]) -> dict:
     """The offsets within ±0.2 mm that bring the model's ten loads closest to the paper's column
-    (each weighted by its printed resolution), by bounded least squares on the model itself
-    (started from the linear estimate); the loads there, their differences from the paper, and
-    whether they equal the printed values to the last digit."""
+    (each weighted by its printed resolution), by bounded least squares on the model itself from
+    each start (the linear estimate, the best grid sample: the loads are far from linear in the
+    offsets), keeping the best; the loads there, their differences from the paper, and whether
+    they equal the printed values to the last digit."""
     import numpy as np
     from scipy.optimize import least_squares
 
@@ -103,8 +123,9 @@ def fit_published(spec: Spec, case: int, start_mm: list[float]) -> dict:
         return np.array([(loads[n] - TABLE3_CONTROL[case][q][k]) / TABLE3_PRINTED_RESOLUTION_N[q] for q, k, n in names])
 
     limit = band.OFFSET_LIMIT_MM
-    start = np.clip(start_mm, -limit, limit)
-    fit = least_squares(weighted, start, bounds=(-limit, limit), diff_step=1e-3, max_nfev=FIT_EVALUATIONS)
+    fits = [least_squares(weighted, np.clip(start, -limit, limit), bounds=(-limit, limit), diff_step=1e-3,
+                          max_nfev=FIT_EVALUATIONS) for start in starts_mm]
+    fit = min(fits, key=lambda f: f.cost)
     offsets = fit.x.tolist()
     loads = loads_at(spec, case, offsets)
     if loads is None:
@@ -112,7 +133,9 @@ def fit_published(spec: Spec, case: int, start_mm: list[float]) -> dict:
     differences = {n: loads[n] - TABLE3_CONTROL[case][q][k] for q, k, n in names}
     reproduced = all(abs(differences[n]) <= 0.5 * TABLE3_PRINTED_RESOLUTION_N[q] for q, _, n in names)
     return {"offsets_mm": offsets, "at_bound": [abs(abs(x) - limit) < 1e-6 for x in offsets],
-            "method": spec.method, "evaluations": int(fit.nfev), "differences": differences, "reproduced": reproduced}
+            "method": spec.method, "evaluations": int(sum(f.nfev for f in fits)), "starts": len(fits),
+            "weighted_rms": float(np.sqrt(2.0 * fit.cost / len(names))),
+            "differences": differences, "reproduced": reproduced}
 
 
 def run_band(out: Path, quick: bool, where: dict, dist: Path | None) -> tuple[dict, dict]:
@@ -122,7 +145,11 @@ def run_band(out: Path, quick: bool, where: dict, dist: Path | None) -> tuple[di
     summary = band.analyse(report.rows, spec.cases)
     for entry in summary["cases"]:
         if "linear_fit" in entry:
-            entry["fit"] = fit_published(spec, entry["case"], entry["linear_fit"]["offsets_mm"])
+            starts = [entry["linear_fit"]["offsets_mm"]]
+            grid = best_grid_offsets(report.rows, entry["case"])
+            if grid is not None:
+                starts.append(grid)
+            entry["fit"] = fit_published(spec, entry["case"], starts)
     band.figure(summary, out / f"{BAND}.png")
     (out / f"{BAND}.json").write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
     return summary, _run_facts(report)
@@ -169,6 +196,8 @@ def throughput(out: Path, quick: bool, workers: int | None, dist: Path | None) -
         "cluster_seconds_with_startup": with_startup,
         "speedup": cluster.throughput() / serial.throughput() if serial.throughput() else None,
         "same_rows": same,
+        "serial_mean_sample_wall_s": sum(r["wall_s"] for r in serial.rows) / len(serial.rows),
+        "cluster_mean_sample_wall_s": sum(r["wall_s"] for r in cluster.rows) / len(cluster.rows),
         "cpus": os.cpu_count(),
         "load_average_1_5_15_min_before": list(load_before),
         "load_average_1_5_15_min_after": list(os.getloadavg()),
@@ -220,7 +249,8 @@ def report_markdown(quick: bool, band_summary, band_facts, sensitivities: list, 
                  f"{speed['serial_samples_per_s']:.2f} samples/s, on a LocalCluster of {speed['cluster_workers']} worker processes "
                  f"{speed['cluster_samples_per_s']:.2f} samples/s ({speed['speedup']:.2f}×; "
                  f"{speed['cluster_seconds_with_startup']:.1f} s including the cluster's start); rows identical: "
-                 f"{'yes' if speed['same_rows'] else 'NO'}. Measured on a machine of {speed['cpus']} CPUs shared with other "
+                 f"{'yes' if speed['same_rows'] else 'NO'}. One sample took {speed['serial_mean_sample_wall_s']:.2f} s "
+                 f"serially and {speed['cluster_mean_sample_wall_s']:.2f} s in a worker (means of the rows' wall times). Measured on a machine of {speed['cpus']} CPUs shared with other "
                  f"jobs (1-minute load average {speed['load_average_1_5_15_min_before'][0]:.1f} before, "
                  f"{speed['load_average_1_5_15_min_after'][0]:.1f} after): the figures are what this run got, "
                  f"not the scaling of an idle machine.\n")
