@@ -329,3 +329,35 @@ fn variables_of_types_the_master_cannot_exchange_are_refused_by_name() {
     );
     assert!(message.contains("variable `y` is Float32"), "{message}");
 }
+
+#[test]
+fn an_unpacked_fmi3_fmu_named_by_a_relative_path_gets_an_absolute_resource_path() {
+    // The toy refuses a resourcePath that is not absolute and slash-terminated.
+    let folder = test_support::scratch_path("fmi3-unpacked-relative");
+    let _ = std::fs::remove_dir_all(&folder);
+    std::fs::create_dir_all(folder.join("binaries/x86_64-linux")).unwrap();
+    std::fs::write(
+        folder.join("modelDescription.xml"),
+        test_support::toy3_model_description("toy3", &ToyUnits::default()),
+    )
+    .unwrap();
+    std::fs::copy(
+        test_support::toy3_library(),
+        folder.join("binaries/x86_64-linux/toy3.so"),
+    )
+    .unwrap();
+    let cwd = std::env::current_dir().unwrap();
+    let mut relative = std::path::PathBuf::new();
+    for _ in cwd.components().skip(1) {
+        relative.push("..");
+    }
+    relative.push(folder.strip_prefix("/").unwrap());
+    assert!(relative.is_relative() && relative.is_dir(), "{relative:?}");
+    let fmu = Fmu::load(&relative).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(
+        fmu.resource_location(),
+        format!("{}/resources/", folder.canonicalize().unwrap().display())
+    );
+    fmu.instantiate("t3", Arc::new(NullSink), false)
+        .unwrap_or_else(|e| panic!("{e}"));
+}

@@ -149,12 +149,15 @@ impl Fmu {
         let (version, co_simulation) = Self::check_supported(&description, path)?;
         let binary = loading::binary_path(&root, &co_simulation.model_identifier, version, path)?;
         let library = Library::load(&binary, version)?;
-        // Absolute, as FMI 3.0's resourcePath must be (an unpacked FMU may be named relatively).
-        let resources =
-            std::path::absolute(root.join("resources")).map_err(|error| FmiError::Io {
+        // Absolute and without `..`, as FMI 3.0's resourcePath must be (an unpacked FMU may be
+        // named by a relative path).
+        let resources = root
+            .canonicalize()
+            .map_err(|error| FmiError::Io {
                 path: root.clone(),
                 error,
-            })?;
+            })?
+            .join("resources");
         let resource_uri = format!("{}/", file_uri(&resources));
         let resource_location = match version {
             FmiVersion::Fmi2 => resource_uri.clone(),
