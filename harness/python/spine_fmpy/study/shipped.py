@@ -177,7 +177,7 @@ def throughput(out: Path, quick: bool, workers: int | None, dist: Path | None) -
     path = STUDIES / f"{SENSITIVITY}.toml"
     data = tomllib.loads(path.read_text(encoding="utf-8"))
     data["design"]["n"] = THROUGHPUT_BASE_SAMPLES
-    data["simulation"]["stop"] = THROUGHPUT_STOP_S
+    data["simulation"]["stop"] = 1.0 if quick else THROUGHPUT_STOP_S
     spec = parse_spec(data, path, dist)
     folder = out / "throughput"
     load_before = os.getloadavg()
