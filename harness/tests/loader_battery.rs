@@ -27,6 +27,14 @@ const BATTERY_DIR: &str = "SPINE_LOADER_BATTERY_DIR";
 /// The test, run again as the writer.
 const TEST_NAME: &str =
     "every_malformed_fmu_is_refused_quickly_in_little_memory_and_leaves_nothing";
+/// Set in the child that writes the mutated FMUs: the folder to write them into.
+const MUTATIONS_DIR: &str = "SPINE_LOADER_MUTATIONS_DIR";
+/// The mutation test, run again as the writer.
+const MUTATIONS_TEST_NAME: &str =
+    "randomly_mutated_fmus_load_or_are_refused_cleanly_quickly_in_little_memory";
+/// Mutated FMUs per run (each one `spine-cosim info`, tens of ms), and their seed.
+const MUTATIONS: usize = 64;
+const MUTATION_SEED: u64 = 20_261_216;
 
 /// Writes the battery and the valid control FMU into `dir`, with a manifest of the cases.
 fn write_the_battery(dir: &Path) {
@@ -195,5 +203,85 @@ fn every_malformed_fmu_is_refused_quickly_in_little_memory_and_leaves_nothing() 
         }
     }
     assert!(cases.len() >= 30, "the battery has {} cases", cases.len());
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// What is wrong with how `spine-cosim info` handled a mutated FMU, which may load (a mutation
+/// can leave it valid) or be refused: never a crash or a panic (exit 0 or 1 only), within the
+/// time and memory limits, a refusal one `spine-cosim: error:` line naming the file, nothing
+/// left in the temporary or the working folder.
+fn check_mutated(sandbox: &Sandbox, case: &Case, measured: &Measured) -> Vec<String> {
+    let mut wrong = Vec::new();
+    match measured.status.code() {
+        Some(0) | Some(1) => {}
+        other => wrong.push(format!("ended with {other:?} ({})", measured.status)),
+    }
+    if measured.timed_out || measured.wall >= TIME_LIMIT {
+        wrong.push(format!("took {:?}", measured.wall));
+    }
+    if measured.max_rss_kib >= MEMORY_LIMIT_KIB {
+        wrong.push(format!("peak resident {} KiB", measured.max_rss_kib));
+    }
+    let stderr = measured.stderr.trim_end();
+    if !measured.status.success() {
+        if stderr.lines().count() != 1 || !stderr.starts_with("spine-cosim: error: ") {
+            wrong.push("stderr is not one `spine-cosim: error:` line".to_string());
+        }
+        if !stderr.contains(&case.path.display().to_string()) {
+            wrong.push("the error does not name the file".to_string());
+        }
+    }
+    let left = entries(&sandbox.tmp);
+    if !left.is_empty() {
+        wrong.push(format!("left in the temporary folder: {left:?}"));
+    }
+    let written = entries(&sandbox.cwd);
+    if !written.is_empty() {
+        wrong.push(format!("written in the working folder: {written:?}"));
+    }
+    wrong
+}
+
+/// The loader's fuzzer: [`MUTATIONS`] copies of the valid toy FMU, each truncated, bit-flipped
+/// (archive or description), nested deep, with long attributes, many variables, random entry
+/// names or lying sizes (seeded, so every run sees the same ones), through `spine-cosim info`.
+#[test]
+fn randomly_mutated_fmus_load_or_are_refused_cleanly_quickly_in_little_memory() {
+    if let Some(dir) = std::env::var_os(MUTATIONS_DIR) {
+        let cases = malformed::mutated(Path::new(&dir), MUTATION_SEED, MUTATIONS);
+        malformed::write_manifest(Path::new(&dir), &cases);
+        return;
+    }
+    let sandbox = Sandbox::new();
+    let writer = Command::new(std::env::current_exe().expect("this test binary"))
+        .args(["--exact", MUTATIONS_TEST_NAME, "--quiet"])
+        .env(MUTATIONS_DIR, &sandbox.archives)
+        .output()
+        .expect("the mutation writer runs");
+    assert!(writer.status.success(), "writing the mutations: {writer:?}");
+    let cases = malformed::read_manifest(&sandbox.archives);
+    assert_eq!(cases.len(), MUTATIONS);
+    let mut failures = Vec::new();
+    let mut refused = 0;
+    for case in &cases {
+        let measured = sandbox.info(&case.path);
+        refused += usize::from(!measured.status.success());
+        let wrong = check_mutated(&sandbox, case, &measured);
+        if !wrong.is_empty() {
+            failures.push(format!(
+                "{}: {} (stderr: {})",
+                case.name,
+                wrong.join("; "),
+                measured.stderr.trim_end()
+            ));
+        }
+        for path in entries(&sandbox.tmp) {
+            let _ = std::fs::remove_dir_all(&path);
+        }
+    }
+    eprintln!(
+        "{refused} of {} mutated FMUs refused, the rest loaded",
+        cases.len()
+    );
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

@@ -289,16 +289,22 @@ impl Archive {
             })?;
         for entry in &self.entries {
             let target = folder.path().join(&entry.relative);
-            let io_error = |source| FmiError::Io {
-                path: target.clone(),
-                error: source,
+            // Named by the archive and the entry: the extraction folder is gone when the error
+            // is shown.
+            let unwritable = |source: io::Error| FmiError::CorruptEntry {
+                archive: self.path.clone(),
+                entry: entry.name.clone(),
+                reason: format!(
+                    "it cannot be extracted ({source}): another entry uses its path, or a part \
+                     of it, as a file and as a folder"
+                ),
             };
             if entry.is_dir {
-                fs::create_dir_all(&target).map_err(io_error)?;
+                fs::create_dir_all(&target).map_err(unwritable)?;
                 continue;
             }
             if let Some(parent) = target.parent() {
-                fs::create_dir_all(parent).map_err(io_error)?;
+                fs::create_dir_all(parent).map_err(unwritable)?;
             }
             let reader = self
                 .zip
@@ -311,19 +317,15 @@ impl Archive {
                 inner: reader,
                 remaining: entry.size,
             };
-            let mut out = fs::File::create(&target).map_err(io_error)?;
-            io::copy(&mut reader, &mut out).map_err(|e| {
-                if e.kind() == io::ErrorKind::InvalidData
-                    || e.kind() == io::ErrorKind::UnexpectedEof
-                {
-                    FmiError::CorruptEntry {
-                        archive: self.path.clone(),
-                        entry: entry.name.clone(),
-                        reason: e.to_string(),
-                    }
+            let mut out = fs::File::create(&target).map_err(unwritable)?;
+            io::copy(&mut reader, &mut out).map_err(|e| FmiError::CorruptEntry {
+                archive: self.path.clone(),
+                entry: entry.name.clone(),
+                reason: if e.raw_os_error().is_some() {
+                    format!("extracting it failed: {e}")
                 } else {
-                    io_error(e)
-                }
+                    e.to_string()
+                },
             })?;
         }
         Ok(folder)

@@ -530,3 +530,154 @@ fn write_many_entries(path: &Path, md: &str, count: usize) {
     }
     zip.finish().expect("zip finish");
 }
+
+/// SplitMix64: the mutations' random numbers, reproducible from the seed alone.
+struct Mix(u64);
+
+impl Mix {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n.max(1) as u64) as usize
+    }
+}
+
+/// A random entry name: empty, dots, separators, control characters, very long, non-ASCII.
+fn random_name(mix: &mut Mix) -> String {
+    let pieces = [
+        "",
+        ".",
+        "..",
+        "/",
+        "\\",
+        "resources",
+        "binaries",
+        "linux64",
+        "toy.so",
+        "a",
+        "\u{7f}",
+        "\u{1}",
+        "ü",
+        "\u{202e}",
+        "modelDescription.xml",
+        "C:",
+        "~",
+        " ",
+    ];
+    let mut name: String = (0..1 + mix.below(6))
+        .map(|_| pieces[mix.below(pieces.len())])
+        .collect::<Vec<_>>()
+        .join(if mix.below(2) == 0 { "/" } else { "" });
+    if mix.below(8) == 0 {
+        name.push_str(&"x".repeat(1 + mix.below(5000)));
+    }
+    name
+}
+
+/// `count` randomly mutated copies of the valid toy FMU in `dir`, from `seed`: the archive
+/// truncated or with bits flipped, the description with bytes flipped, XML nested to a random
+/// depth, attributes of random length or many extra variables, entries with random names, and
+/// entries whose declared sizes lie. Each either loads (a mutation may leave it valid) or must be
+/// refused cleanly.
+pub fn mutated(dir: &Path, seed: u64, count: usize) -> Vec<Case> {
+    let md = description();
+    let valid = raw_zip(&fmu_entries(&md));
+    let mut mix = Mix(seed);
+    let mut cases = Vec::new();
+    for k in 0..count {
+        let kind = mix.below(8);
+        let (what, bytes) = match kind {
+            0 => {
+                let at = mix.below(valid.len());
+                (format!("truncated-at-{at}"), valid[..at].to_vec())
+            }
+            1 => {
+                let mut b = valid.clone();
+                let flips = 1 + mix.below(8);
+                for _ in 0..flips {
+                    let bit = mix.below(b.len() * 8);
+                    b[bit / 8] ^= 1 << (bit % 8);
+                }
+                (format!("archive-{flips}-bit-flips"), b)
+            }
+            2 => {
+                let mut text = md.clone().into_bytes();
+                let flips = 1 + mix.below(6);
+                for _ in 0..flips {
+                    let at = mix.below(text.len());
+                    text[at] ^= 1 << mix.below(8);
+                }
+                let mut entries = fmu_entries("");
+                entries[0] = RawEntry::deflated("modelDescription.xml", &text);
+                (format!("description-{flips}-bit-flips"), raw_zip(&entries))
+            }
+            3 => {
+                let depth = 1 + mix.below(300_000);
+                let deep = with_vendor_annotation(
+                    &md,
+                    &format!("{}{}", "<a>".repeat(depth), "</a>".repeat(depth)),
+                );
+                (format!("depth-{depth}"), raw_zip(&fmu_entries(&deep)))
+            }
+            4 => {
+                let len = mix.below(2_000_000);
+                let long = with_vendor_annotation(&md, &format!("<a b=\"{}\"/>", "y".repeat(len)));
+                (
+                    format!("attribute-{len}-bytes"),
+                    raw_zip(&fmu_entries(&long)),
+                )
+            }
+            5 => {
+                let n = mix.below(20_000);
+                let extra: String = (0..n)
+                    .map(|i| {
+                        format!(
+                            "<ScalarVariable name=\"extra{i}\" valueReference=\"{}\" causality=\"local\"><Real/></ScalarVariable>\n",
+                            1000 + i
+                        )
+                    })
+                    .collect();
+                let many = md.replacen(
+                    "  </ModelVariables>",
+                    &format!("{extra}  </ModelVariables>"),
+                    1,
+                );
+                (format!("variables-{n}-extra"), raw_zip(&fmu_entries(&many)))
+            }
+            6 => {
+                let mut entries = fmu_entries(&md);
+                let names = 1 + mix.below(4);
+                for _ in 0..names {
+                    let name = random_name(&mut mix);
+                    entries.push(RawEntry::stored(&name, b"x"));
+                }
+                (format!("{names}-random-entry-names"), raw_zip(&entries))
+            }
+            _ => {
+                let mut entries = fmu_entries(&md);
+                let which = mix.below(entries.len());
+                let size = mix.next() as u32;
+                entries[which].size = size;
+                (
+                    format!("entry-{which}-declares-{size}-bytes"),
+                    raw_zip(&entries),
+                )
+            }
+        };
+        let name = format!("mutation-{k:03}-{what}");
+        let path = dir.join(format!("{name}.fmu"));
+        std::fs::write(&path, bytes).expect("write a mutated FMU");
+        cases.push(Case {
+            name,
+            path,
+            reason: String::new(),
+        });
+    }
+    cases
+}
