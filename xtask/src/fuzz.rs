@@ -26,12 +26,12 @@ pub fn run(args: &[&str]) -> Result<()> {
                     .with_context(|| format!("--sequences {n}: not a whole number"))?;
                 sequences = Some(n);
             }
-            flag @ ("--seed" | "--jobs" | "--time-limit-s" | "--batch") => {
+            flag @ ("--seed" | "--jobs" | "--time-limit-s" | "--wall-limit-s" | "--batch") => {
                 let v = value(flag)?;
                 passed.extend([flag.to_string(), v]);
             }
             other => bail!(
-                "unknown argument {other}; usage: cargo xtask fuzz --sequences N [--seed S] [--jobs J] [--time-limit-s T] [--batch B]"
+                "unknown argument {other}; usage: cargo xtask fuzz --sequences N [--seed S] [--jobs J] [--time-limit-s T] [--wall-limit-s W] [--batch B]"
             ),
         }
     }

@@ -36,8 +36,12 @@ pub struct Config {
     pub sequences: u64,
     /// The campaign seed.
     pub seed: u64,
-    /// The longest one sequence may run before it counts as a hang.
+    /// The most CPU time one sequence may take before it counts as a hang.
     pub time_limit: Duration,
+    /// The most wall time one sequence may take before it counts as a hang, whatever its CPU
+    /// time (a worker blocked without using the CPU; on a loaded machine a sequence's wall time is
+    /// many times its CPU time, so the CPU limit decides first).
+    pub wall_limit: Duration,
     /// Sequences per worker process.
     pub batch: u64,
     /// Worker processes running at once.
@@ -265,8 +269,9 @@ fn run_fmu(
                             Outcome::Hang => (
                                 "hang",
                                 format!(
-                                    "the sequence ran longer than {:.1} s",
-                                    config.time_limit.as_secs_f64()
+                                    "the sequence took more than {:.1} s of CPU time or {:.1} s of wall time",
+                                    config.time_limit.as_secs_f64(),
+                                    config.wall_limit.as_secs_f64()
                                 ),
                                 None,
                             ),
@@ -408,11 +413,13 @@ fn run_range(
     while next < end {
         let worker = Worker::spawn(config, exe, archive, next, end, keep)?;
         let mut current: Option<u64> = None;
-        // The worker loads the FMU before its first sequence: that counts against the limit too.
-        let mut deadline = Instant::now() + config.time_limit;
+        // The worker loads the FMU before its first sequence: that counts against the limits too.
+        let pid = worker.child.id();
+        let mut began = Instant::now();
+        let mut cpu_at_begin = cpu_seconds(pid).unwrap_or(0.0);
+        let poll = config.time_limit.min(Duration::from_secs(1));
         let ended = loop {
-            let wait = deadline.saturating_duration_since(Instant::now());
-            match worker.lines.recv_timeout(wait) {
+            match worker.lines.recv_timeout(poll) {
                 Ok(line) => {
                     let mut words = line.splitn(4, ' ');
                     let numbers = |rest: Option<&str>| -> [u64; 6] {
@@ -426,7 +433,8 @@ fn run_range(
                     match (word, index) {
                         (Some("begin"), Some(i)) => {
                             current = Some(i);
-                            deadline = Instant::now() + config.time_limit;
+                            began = Instant::now();
+                            cpu_at_begin = cpu_seconds(pid).unwrap_or(0.0);
                         }
                         (Some("pass"), Some(i)) => {
                             let rest = line.splitn(3, ' ').nth(2);
@@ -449,7 +457,14 @@ fn run_range(
                         _ => bail!("the worker printed an unexpected line: {line}"),
                     }
                 }
-                Err(RecvTimeoutError::Timeout) => break Some(Outcome::Hang),
+                Err(RecvTimeoutError::Timeout) => {
+                    // CPU time of the worker since the sequence began (None: it has exited).
+                    let cpu = cpu_seconds(pid).map(|c| c - cpu_at_begin);
+                    let over_cpu = cpu.is_some_and(|c| c > config.time_limit.as_secs_f64());
+                    if over_cpu || began.elapsed() > config.wall_limit {
+                        break Some(Outcome::Hang);
+                    }
+                }
                 Err(RecvTimeoutError::Disconnected) => break None,
             }
         };
@@ -462,9 +477,8 @@ fn run_range(
             (Some(_), None) => {
                 worker.kill();
                 bail!(
-                    "the worker for {} did not start a sequence within {:.1} s",
-                    archive.display(),
-                    config.time_limit.as_secs_f64()
+                    "the worker for {} did not start a sequence within the limits",
+                    archive.display()
                 );
             }
             (None, Some(i)) => {
@@ -483,6 +497,20 @@ fn run_range(
         }
     }
     Ok(())
+}
+
+/// The CPU time (user and system, s) process `pid` has used, from `/proc/<pid>/stat`; `None` if
+/// it cannot be read (the process has ended).
+fn cpu_seconds(pid: u32) -> Option<f64> {
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).ok()?;
+    // The fields after the command name (which is in parentheses and may hold spaces): state is
+    // field 3, utime and stime are fields 14 and 15, in clock ticks.
+    let rest = &stat[stat.rfind(')')? + 2..];
+    let fields: Vec<&str> = rest.split(' ').collect();
+    let ticks: f64 = fields.get(11)?.parse::<f64>().ok()? + fields.get(12)?.parse::<f64>().ok()?;
+    // SAFETY: sysconf has no preconditions.
+    let per_second = unsafe { libc::sysconf(libc::_SC_CLK_TCK) };
+    (per_second > 0).then(|| ticks / per_second as f64)
 }
 
 /// The most findings of a campaign that are shrunk (a hang is never: each replay would take the

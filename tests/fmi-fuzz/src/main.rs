@@ -33,9 +33,13 @@ enum Command {
         /// The campaign seed.
         #[arg(long, default_value_t = 1)]
         seed: u64,
-        /// The longest one sequence may run before it is reported as a hang, s.
+        /// The most CPU time one sequence may take before it is reported as a hang, s.
         #[arg(long, default_value_t = 30.0)]
         time_limit_s: f64,
+        /// The most wall time one sequence may take before it is reported as a hang, s
+        /// (default: ten times --time-limit-s).
+        #[arg(long)]
+        wall_limit_s: Option<f64>,
         /// Sequences per worker process.
         #[arg(long, default_value_t = 500)]
         batch: u64,
@@ -95,6 +99,7 @@ fn run(cli: Cli) -> Result<bool> {
             sequences,
             seed,
             time_limit_s,
+            wall_limit_s,
             batch,
             jobs,
             findings,
@@ -104,12 +109,18 @@ fn run(cli: Cli) -> Result<bool> {
                 time_limit_s.is_finite() && time_limit_s > 0.0,
                 "--time-limit-s must be a positive number of seconds, got {time_limit_s}"
             );
+            let wall_limit_s = wall_limit_s.unwrap_or(10.0 * time_limit_s);
+            anyhow::ensure!(
+                wall_limit_s.is_finite() && wall_limit_s > 0.0,
+                "--wall-limit-s must be a positive number of seconds, got {wall_limit_s}"
+            );
             anyhow::ensure!(batch > 0, "--batch must be at least 1");
             let config = Config {
                 fmus,
                 sequences,
                 seed,
                 time_limit: Duration::from_secs_f64(time_limit_s),
+                wall_limit: Duration::from_secs_f64(wall_limit_s),
                 batch,
                 jobs,
                 findings: findings.clone(),

@@ -78,7 +78,7 @@ fn an_injected_crash_and_hang_are_findings_with_their_call_lists_and_the_campaig
             std::slice::from_ref(&fmu),
             8,
             &path,
-            &["--time-limit-s", "2", "--batch", "4"],
+            &["--time-limit-s", "2", "--wall-limit-s", "3", "--batch", "4"],
         )
         .env(fmi_fuzz::campaign::INJECT, inject)
         .output()
