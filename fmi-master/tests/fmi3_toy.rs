@@ -83,6 +83,13 @@ fn loads_instantiates_and_calls_an_fmi3_fmu() {
     toy.get_real(&[1], &mut y).unwrap();
     assert_eq!(y[0].to_bits(), after.to_bits());
     toy.free_state(saved).unwrap();
+    // A state of another instance is refused before the FMU sees it, in FMI 3.0's terms.
+    let mut other = fmu.instantiate("other", Arc::new(NullSink), false).unwrap();
+    let foreign = other.get_state().unwrap();
+    assert_eq!(
+        toy.set_state(&foreign).unwrap_err().to_string(),
+        "t3: fmi3SetFMUState returned fmi3Error: the state was saved by another instance (not called: a state is only valid with the instance that saved it)"
+    );
     toy.terminate().unwrap();
 }
 

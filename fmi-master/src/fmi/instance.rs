@@ -622,6 +622,17 @@ impl Instance {
         self.component as usize
     }
 
+    /// The master's refusal to pass a state saved by another instance to `function` (the FMU is
+    /// not called, so no message of its own is quoted).
+    fn foreign_state(&self, function: &'static str) -> FmiError {
+        FmiError::Call {
+            instance: self.name.clone(),
+            function,
+            status: Status::Error,
+            reason: ": the state was saved by another instance (not called: a state is only valid with the instance that saved it)".into(),
+        }
+    }
+
     /// fmi2GetFMUstate / fmi3GetFMUState: saves the instance's state (needs
     /// canGetAndSetFMUstate).
     pub fn get_state(&mut self) -> Result<FmuState, FmiError> {
@@ -642,7 +653,11 @@ impl Instance {
     /// fmi2SetFMUstate / fmi3SetFMUState: restores a state saved from this instance.
     pub fn set_state(&mut self, state: &FmuState) -> Result<Status, FmiError> {
         if state.owner != self.owner_id() {
-            return Err(self.call_error("SetFMUstate (state of another instance)", Status::Error));
+            let function = match self.fmi_version() {
+                FmiVersion::Fmi2 => "fmi2SetFMUstate",
+                FmiVersion::Fmi3 => "fmi3SetFMUState",
+            };
+            return Err(self.foreign_state(function));
         }
         let (c, p) = (self.component, state.pointer);
         // The state was made by this instance and not freed (it is owned by `state`).
@@ -655,7 +670,11 @@ impl Instance {
     /// fmi2FreeFMUstate / fmi3FreeFMUState.
     pub fn free_state(&mut self, state: FmuState) -> Result<Status, FmiError> {
         if state.owner != self.owner_id() {
-            return Err(self.call_error("FreeFMUstate (state of another instance)", Status::Error));
+            let function = match self.fmi_version() {
+                FmiVersion::Fmi2 => "fmi2FreeFMUstate",
+                FmiVersion::Fmi3 => "fmi3FreeFMUState",
+            };
+            return Err(self.foreign_state(function));
         }
         self.live_states.retain(|p| *p != state.pointer);
         let mut pointer = state.pointer;
