@@ -100,6 +100,12 @@ impl<P> Parameter<P> {
         }
     }
 
+    /// The same parameter, fixed: settable only before initialisation ends.
+    pub fn fixed(mut self) -> Self {
+        self.tunable = false;
+        self
+    }
+
     /// The allowed range as text, e.g. `[0, 1000] 1/s` (the FMU appends it to the description).
     pub fn range_text(&self) -> String {
         match &self.field {

@@ -22,6 +22,58 @@ fn initial_activation_is_zero() {
     );
 }
 
+#[test]
+fn pre_activation_starts_each_muscle_at_its_activation_whatever_the_measurement() {
+    let a0 = [0.3, 0.0, 0.12, 0.0, 0.0, 0.05, 0.9, 0.0, 0.0, 1.0];
+    let mut params = NeuroFuzzyParams {
+        initial_activation: a0,
+        ..NeuroFuzzyParams::default()
+    };
+    let mut c = NeuroFuzzyController::new(params.clone()).unwrap();
+    let mut rng = Rng(11);
+    // Every weight at a0 and the firing strengths sum to 1: α = a0 Σ φ, a0 to rounding (the sum of
+    // four strengths is 1 within a few ulps; 1e-15 allows them).
+    for _ in 0..20 {
+        let a = c.activations(&random_measurement(&mut rng)).unwrap();
+        for k in 0..10 {
+            assert!(
+                (a[k] - a0[k]).abs() <= 1e-15,
+                "muscle {k}: {} for {}",
+                a[k],
+                a0[k]
+            );
+        }
+    }
+    // A reset returns to the pre-activated state, and setting other pre-activations restarts
+    // from them.
+    c.step(&random_measurement(&mut rng), 0.01).unwrap();
+    c.reset();
+    let at_target = Measurement::at_rest(TABLE2_TARGET_Z_MM);
+    assert!((c.activations(&at_target).unwrap()[0] - 0.3).abs() <= 1e-15);
+    params.initial_activation = [0.5; 10];
+    c.set_params(params).unwrap();
+    assert!((c.activations(&at_target).unwrap()[3] - 0.5).abs() <= 1e-15);
+    // Out of [0, 1] is refused by the parameter's name.
+    let mut bad = NeuroFuzzyParams::default();
+    bad.initial_activation[4] = 1.5;
+    let e = NeuroFuzzyController::new(bad).unwrap_err().to_string();
+    assert!(e.contains("controller.L3_left.initial_activation"), "{e}");
+}
+
+#[test]
+fn zero_pre_activation_is_the_default_state_bit_for_bit() {
+    let stated = NeuroFuzzyParams {
+        initial_activation: [0.0; 10],
+        ..NeuroFuzzyParams::default()
+    };
+    assert_eq!(stated, NeuroFuzzyParams::default());
+    let c = NeuroFuzzyController::new(stated).unwrap();
+    assert_eq!(
+        *c.state(),
+        NeuroFuzzyState::initial(NeuroFuzzyParams::default().rule_count())
+    );
+}
+
 /// Runs `c` on target and at rest for `seconds` (s) with steps of 0.1 s (the rule is integrated exactly), asserting that no activation
 /// ever rises; returns the activations at the end.
 fn decay_on_target(c: &mut NeuroFuzzyController, seconds: f64) -> [f64; 10] {

@@ -69,7 +69,7 @@ fn each_field_is_exactly_one_parameter<P: Parameters + Default + Serialize>() {
 #[test]
 fn neuro_fuzzy_table_binds_every_field_once() {
     each_field_is_exactly_one_parameter::<NeuroFuzzyParams>();
-    assert_eq!(NeuroFuzzyParams::table().len(), 20);
+    assert_eq!(NeuroFuzzyParams::table().len(), 30);
 }
 
 #[test]

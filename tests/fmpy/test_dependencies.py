@@ -31,6 +31,8 @@ def probe_deltas(name: str) -> list[float]:
         return [0.5, -0.5]
     if name.startswith("load."):
         return [50.0, -50.0]
+    if name.startswith("u["):
+        return [0.5, -0.5]
     raise AssertionError(f"no probe step for input {name}: add one")
 
 
@@ -66,8 +68,20 @@ def warm_up_plant(fmu, vrs, time_s: float) -> float:
     return time_s
 
 
+def warm_up_delay(fmu, vrs, time_s: float) -> float:
+    """Steps past the delay with every channel at its own value, so that the outputs are inputs
+    held one delay earlier (not the initial outputs) when the probe changes an input."""
+    for k, name in enumerate(n for n in vrs if n.startswith("u[")):
+        fmu.setReal([vrs[name]], [0.1 * (k + 1)])
+    for _ in range(20):
+        fmu.doStep(currentCommunicationPoint=time_s, communicationStepSize=STEP_S)
+        time_s += STEP_S
+    return time_s
+
+
 WARM_UP = {
     "SpinePlant": warm_up_plant,
+    "TransportDelay": warm_up_delay,
     "NeuroFuzzyController": warm_up_controller,
     # At the start values every level sits on its target at rest with a zero integral: u = 0, so
     # the up and down probes each switch on one side.

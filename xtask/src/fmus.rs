@@ -37,6 +37,12 @@ pub const FMUS: &[FmuSpec] = &[
         lib_file: "libpid_controller_fmu.so",
         crate_dir: "fmu-pid",
     },
+    FmuSpec {
+        id: "TransportDelay",
+        package: "transport-delay-fmu",
+        lib_file: "libtransport_delay_fmu.so",
+        crate_dir: "fmu-delay",
+    },
 ];
 
 impl FmuSpec {

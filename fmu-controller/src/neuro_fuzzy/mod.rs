@@ -4,7 +4,8 @@
 //! r_e = h1 ē + h2 ė̄ + h3 ∫ē with the critic's saturated signals ē = clip(e, ±e_c), ė̄ = clip(ė, ±ė_s)
 //! ([`critic::ErrorSignals::saturated`]); r_α = |α|; α = Σ w_i φ_i(ê, ė̂) from a zero-order Takagi-Sugeno network
 //! ([`network`]); the weights follow ẇ_i = η (k_e h1 r_e j − k_α α) φ_i ([`learning`]), are projected onto
-//! [0, 1] after every step, and start at 0. j = +1 for `_right`, −1 for `_left`
+//! [0, 1] after every step, and start at 0 (or, with pre-activation, every weight of a muscle at its
+//! initial activation, so that it starts there). j = +1 for `_right`, −1 for `_left`
 //! ([`crate::names::Side::jacobian_sign`]).
 //!
 //! Deterministic: plain sequential f64 arithmetic, no hashing, no threads; identical inputs and state give
@@ -46,14 +47,27 @@ pub struct NeuroFuzzyState {
 impl NeuroFuzzyState {
     /// The initial state: zero weights (so α = 0, the paper's zero initial activation), zero integrals.
     pub fn initial(rule_count: usize) -> Self {
+        Self::preactivated(rule_count, &[0.0; N_MUSCLES])
+    }
+
+    /// The initial state with every weight of muscle m at `activation[m]` (in [0, 1]): the firing
+    /// strengths sum to 1, so the muscle starts at α = activation[m] whatever the measurement; zero
+    /// integrals.
+    pub fn preactivated(rule_count: usize, activation: &[f64; N_MUSCLES]) -> Self {
         NeuroFuzzyState {
-            muscles: (0..N_MUSCLES)
-                .map(|_| MuscleState {
-                    weights: vec![0.0; rule_count],
+            muscles: activation
+                .iter()
+                .map(|&a| MuscleState {
+                    weights: vec![a; rule_count],
                     error_integral_mm_s: 0.0,
                 })
                 .collect(),
         }
+    }
+
+    /// The initial state of controllers with parameters `p`.
+    fn of(p: &NeuroFuzzyParams) -> Self {
+        Self::preactivated(p.rule_count(), &p.initial_activation)
     }
 }
 
@@ -124,7 +138,7 @@ impl NeuroFuzzyController {
     pub fn new(params: NeuroFuzzyParams) -> Result<Self, ControllerError> {
         params.validate()?;
         let network = Self::network_of(&params);
-        let state = NeuroFuzzyState::initial(params.rule_count());
+        let state = NeuroFuzzyState::of(&params);
         Ok(NeuroFuzzyController {
             strengths: vec![0.0; N_LEVELS * params.rule_count()],
             params,
@@ -148,12 +162,14 @@ impl NeuroFuzzyController {
         &self.params
     }
 
-    /// Replaces the parameters (checked). The learned state is kept if the number of rules is unchanged,
-    /// otherwise it returns to the initial state.
+    /// Replaces the parameters (checked). The learned state is kept if the number of rules and the
+    /// initial activations are unchanged, otherwise it returns to the initial state.
     pub fn set_params(&mut self, params: NeuroFuzzyParams) -> Result<(), ControllerError> {
         params.validate()?;
-        if params.rule_count() != self.params.rule_count() {
-            self.state = NeuroFuzzyState::initial(params.rule_count());
+        if params.rule_count() != self.params.rule_count()
+            || params.initial_activation != self.params.initial_activation
+        {
+            self.state = NeuroFuzzyState::of(&params);
         }
         self.network = Self::network_of(&params);
         self.strengths = vec![0.0; N_LEVELS * params.rule_count()];
@@ -378,7 +394,7 @@ impl Controller for NeuroFuzzyController {
     }
 
     fn reset(&mut self) {
-        self.state = NeuroFuzzyState::initial(self.params.rule_count());
+        self.state = NeuroFuzzyState::of(&self.params);
         self.evaluated = None;
     }
 }

@@ -1,6 +1,6 @@
 //! Parameters of the neuro-fuzzy controller: the paper's constants (Eqs. 5-10) and our decided ones.
 
-use crate::names::{LEVEL_NAMES, TABLE2_TARGET_Z_MM};
+use crate::names::{LEVEL_NAMES, MUSCLE_NAMES, TABLE2_TARGET_Z_MM};
 use crate::parameters::{Parameter, Parameters, real};
 use crate::units::PER_MM2;
 use fmi_export::units;
@@ -52,6 +52,12 @@ pub struct NeuroFuzzyParams {
     /// returns to zero. With n = 5, σ = 0.3 (the model spec's starting point) the outer rules keep their
     /// transient weights and a level stays co-activated (case 5: L1_left 0.10 with L1_right 0.05 at 20 s).
     pub membership_width: f64,
+    /// Pre-activation: the activation each muscle starts at (1, in [0, 1], [`crate::names::MUSCLE_NAMES`]
+    /// order); every rule weight of the muscle starts there. Default 0 for all (the paper: zero initial
+    /// activation). The paper's Limitations suggest a non-zero pre-activation "could subdue the
+    /// fluctuations" of the transient; the report's envelope tests it.
+    #[serde(default)]
+    pub initial_activation: [f64; 10],
 }
 
 impl Default for NeuroFuzzyParams {
@@ -69,6 +75,7 @@ impl Default for NeuroFuzzyParams {
             critic_error_limit_mm: 0.5,
             membership_count: 2,
             membership_width: 0.2,
+            initial_activation: [0.0; 10],
         }
     }
 }
@@ -183,6 +190,19 @@ fn table() -> Vec<Parameter<NeuroFuzzyParams>> {
             |p| p.membership_width
         ),
     ]);
+    for (muscle, name) in MUSCLE_NAMES.iter().enumerate() {
+        t.push(
+            real!(
+                P,
+                format!("controller.{name}.initial_activation"),
+                units::ONE,
+                (0.0, 1.0),
+                "pre-activation: the activation the muscle starts at (every rule weight starts there; the firing strengths sum to 1); fixed, default 0 (the paper: zero initial activation)",
+                |p| p.initial_activation[muscle]
+            )
+            .fixed(),
+        );
+    }
     t
 }
 

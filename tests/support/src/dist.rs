@@ -8,7 +8,12 @@ use crate::require::{missing, repo_root};
 
 /// The model identifiers of the FMUs this repository ships (the architecture page's
 /// `dist/<Id>.fmu`); `cargo xtask dist` must package every one.
-pub const SHIPPED_FMUS: [&str; 3] = ["SpinePlant", "NeuroFuzzyController", "PidController"];
+pub const SHIPPED_FMUS: [&str; 4] = [
+    "SpinePlant",
+    "NeuroFuzzyController",
+    "PidController",
+    "TransportDelay",
+];
 
 /// The folder of the packaged FMUs: `$SPINE_DIST`, else `<repo>/dist`.
 pub fn dist_dir() -> PathBuf {
