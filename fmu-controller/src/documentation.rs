@@ -141,7 +141,7 @@ mod tests {
                 "<tr><td><code>target.L1.z</code></td><td>mm</td><td>10.0</td><td>[-100.0, 100.0]</td><td>tunable</td>",
                 "<tr><td><code>node.L5.z_dot</code></td><td>mm/s</td><td>0.0</td>",
                 "<code>muscle.L5_right.activation</code>",
-                "a 1 ms step",
+                "a 0.1 ms step",
                 parameter,
             ] {
                 assert!(page.contains(needle), "missing {needle}");

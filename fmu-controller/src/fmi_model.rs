@@ -257,7 +257,9 @@ impl<C: FmiController> Model for ControllerFmu<C> {
                 start_time: 0.0,
                 stop_time: 20.0,
                 tolerance: None,
-                step_size: Some(1e-3),
+                // The spine system's default exchange (fmu_plant::DEFAULT_EXCHANGE_STEP_S; a
+                // harness test keeps the three FMUs, the SSD and the CLI equal).
+                step_size: Some(1e-4),
             },
             can_handle_variable_communication_step_size: true,
             max_communication_step_size_s: MAX_COMMUNICATION_STEP_S,

@@ -1,5 +1,5 @@
 //! Both controller cores hold all five load cases of Table 1 in a closed loop with the plant core, with
-//! every default (1 ms communication step, 20 s, both exchange orders): max |e| < 0.05 mm at the end
+//! every default (the spine system's 0.1 ms exchange, 20 s, both orders): max |e| < 0.05 mm at the end
 //! (the project's settle criterion), and the steady muscle forces are the plant's static inverse. Also the paper's Fig. 7
 //! perturbation. The defaults come from `examples/search_defaults.rs` (see README.md).
 
@@ -13,7 +13,7 @@ use fmu_controller::{
 use fmu_plant::PlantParams;
 use support::{Exchange, LoopResult, SETTLE_BAND_MM, net_lateral_force_n, run_disturbed};
 
-const H_S: f64 = 1e-3;
+const H_S: f64 = fmu_plant::DEFAULT_EXCHANGE_STEP_S;
 const T_END_S: f64 = 20.0;
 
 /// Co-activation threshold of the spine-cosim acceptance runs (1): a level co-activates if both its
@@ -165,10 +165,12 @@ fn neuro_fuzzy_controller_reaches_the_static_inverse_after_a_zero_input_first_st
 
 #[test]
 fn pid_controller_holds_all_five_cases_in_both_orders_at_the_static_inverse() {
-    // Measured: max |e| at 20 s ≤ 4.3e-10 mm, force gaps ≤ 1e-6 N: the PID's integrators leave
-    // |e| ~ 1e-10 mm, and it never co-activates (by construction).
+    // Measured with the trunk-slice masses at 0.1 ms: max |e| over the last second ≤ 3.0e-6 mm
+    // (case 1; the light L2-L5 slices keep a residual oscillation of that size under the PID's
+    // derivative term), force and net lateral gaps ≤ 1e-3 N; it never co-activates (by
+    // construction). (With the first defaults' 50 kg at 1 ms: |e| ~ 1e-10 mm, gaps ≤ 1e-6 N.)
     check_all_cases(&pid, "PID", 0, &|s| {
-        s.coactivation == 0.0 && s.force_gap_n <= 1e-4 && s.lateral_gap_n <= 1e-4
+        s.coactivation == 0.0 && s.force_gap_n <= 5e-3 && s.lateral_gap_n <= 5e-3
     });
 }
 

@@ -28,5 +28,5 @@ pub use dynamics::{
 };
 pub use error::PlantError;
 pub use outputs::{MuscleOutput, NodeOutput, PlantOutputs, SegmentOutput};
-pub use params::{BeamTheory, PlantParams};
+pub use params::{BeamTheory, DEFAULT_EXCHANGE_STEP_S, PlantParams};
 pub use plant::Plant;

@@ -81,6 +81,15 @@ pub mod limits {
     pub const LATERAL_DEFLECTION_BOUND_RANGE_MM: (f64, f64) = (1e-6, MAX_LENGTH_MM);
 }
 
+/// The exchange (communication) step the spine system is run at by default (s): the plant's and
+/// the controllers' DefaultExperiment, `systems/spine.ssd` and `spine-cosim`. 0.1 ms is under half
+/// of the largest step at which the neuro-fuzzy loop converges in all five cases and both
+/// exchange orders with the default (anthropometric) masses, 0.31 ms (case 1, Jacobi; measured
+/// with `spine-cosim envelope`, |e| < 0.01 mm at 20 s and no co-activation): the lightly loaded
+/// levels L2-L5 of case 1 move with their 1.8 kg trunk slices only, and the loop's velocity
+/// feedback, held over one step, must act faster than they fall.
+pub const DEFAULT_EXCHANGE_STEP_S: f64 = 1e-4;
+
 /// Local law of the beam element.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 pub enum BeamTheory {
@@ -133,16 +142,19 @@ pub struct PlantParams {
     /// Beam density (t/mm³), lumped to the nodes. Default 1.1e-9 t/mm³ (1100 kg/m³, soft tissue and
     /// bone average); the whole column weighs about 0.26 kg, so the vertebra masses dominate.
     pub density_t_per_mm3: f64,
-    /// Lumped mass at each vertebra node L1..L5 (t). Default 5e-2 t = 50 kg, of the order of the
-    /// upper-trunk mass whose weight the loads are (635 N / g = 65 kg in case 1). The paper is
-    /// quasi-static, so the mass is a numerical device: it sets how fast the unstable open-loop
-    /// column falls (heavier = slower) and how much inertia the nodes have against the 1 ms
-    /// exchange of the neuro-fuzzy loop. Chosen by the search in
-    /// `fmu-controller/examples/search_defaults.rs`: with 1-20 kg the neuro-fuzzy loop is
-    /// sampled-data unstable in the Jacobi exchange order (cases 2 and 5); at 40-50 kg (with the
-    /// controller's n = 2, σ = 0.2) both exchange orders hold all five cases within 3e-3 mm, without
-    /// co-activation, at the static inverse within 0.6 N; 60 kg and more let the uncontrolled
-    /// cases 3-5 take longer than the required 2 s to reach the instability bound.
+    /// Mass moving with each vertebra node L1..L5 (t): the lumbar trunk slice around the
+    /// vertebra. Default 1.8e-3 t = 1.8 kg, anthropometric: Pearsall, Reid & Livingston (1996,
+    /// "Segmental inertial parameters of the human trunk as determined from computed
+    /// tomography", Ann Biomed Eng 24:198-210) give the trunk slice at L1..L5 as 2.4, 2.4, 2.3,
+    /// 2.6 and 2.6 % of body mass (from T1's 1.1 % to L5's 2.6 %; mean over L1..L5 2.46 %, the
+    /// levels within 6 % of it, so one value for all five); 2.46 % of a 73 kg adult is 1.8 kg.
+    /// The carried mass |P|/g (`carried_mass_from_loads`) comes on top. This mass, not the load,
+    /// decides how fine an exchange the neuro-fuzzy loop needs in case 1, where L2-L5 carry no
+    /// load (measured with `spine-cosim envelope`: at 1.8 kg the loop converges in every case and
+    /// both orders up to a 0.31 ms exchange, case 1 in the Jacobi order being the binding one; at
+    /// 1 kg 0.1-0.2 ms, at 0.1 kg below 0.02 ms). The first defaults (50 kg, a numerical device
+    /// that let the loop hold at 1 ms) are this parameter set to 0.05 with
+    /// `vertebra_radius_of_gyration_mm` = 35/√6 mm.
     pub vertebra_mass_t: f64,
     /// Whether each vertebra node also carries the mass whose weight is its load, |P_i| / g
     /// (g = 9806.65 mm/s²; translations, and m r² on the rotation), i.e. the upper-body mass the
@@ -150,15 +162,27 @@ pub struct PlantParams {
     /// the gravity loads (case 1: 64.7 kg at L1; cases 3-5: 11.2 kg at each level), added to
     /// `vertebra_mass_t`. Extra (perturbation) loads add no mass.
     pub carried_mass_from_loads: bool,
-    /// Radius of gyration of the vertebra mass about its node (mm), for the rotary inertia
-    /// m·r² of each vertebra node. Default 35/√6 ≈ 14.3 mm (a 35 mm square block).
+    /// Radius of gyration about the node of the mass at each vertebra node, for frontal-plane
+    /// rotation (mm): rotary inertia m·r², the carried mass included. Default 75 mm, the trunk
+    /// slice's: Pearsall et al. (1996) give the moment of inertia of the T12 slice about its
+    /// antero-posterior axis as 110.5 kg·cm² (the lowest level whose value we could read, as
+    /// tabulated in the CusToM toolbox's thoracic model), r = 78 mm for a 1.8 kg slice; a
+    /// homogeneous elliptic slab of the lumbar trunk's ~0.30 m breadth and a level's ~38 mm
+    /// height gives √(0.15²/4 + 0.038²/12) m = 75 mm. The slice's centre of mass lies anterior to
+    /// the vertebra, on the rotation axis, so it adds no m·d². (The first defaults' 35/√6 mm was
+    /// a 35 mm block, the vertebra alone; with 1.8 kg it moves the largest converging step of case
+    /// 1 from 0.31 to 0.29 ms, measured.)
     pub vertebra_radius_of_gyration_mm: f64,
-    /// Mass-proportional Rayleigh damping α (1/s): C = α M + β K0 (M includes the carried mass).
-    /// Default 50/s: it stands for the damping of the surrounding tissue, which the
-    /// quasi-static paper does not model. Measured with the 50 kg vertebrae (search driver
-    /// `fmu-controller/examples/search_defaults.rs`): the neuro-fuzzy defaults hold every case in
-    /// both exchange orders for 40, 50 and 60/s; more damping slows the uncontrolled fall (60/s
-    /// takes longer than 2 s with 50 kg; 200/s, the model spec's prototype value, far longer).
+    /// Mass-proportional Rayleigh damping α (1/s): C = α M + β K0 (M includes the carried mass),
+    /// the passive tissue around the column referred to the pelvis. Default 50 /s, kept from the
+    /// first defaults and justified rather than measured: we found no measurement of passive
+    /// lateral damping per lumbar level. With the 1.8 kg slice it is a 90 N·s/m dashpot at each
+    /// of L2-L5, inside the 32-2094 N·s/m Izambert et al. (2003, Eur Spine J 12:562-566) measured
+    /// for human lumbar discs (axial, 5-30 Hz). It is not what lets the loop hold at the default
+    /// exchange (at 0.1 ms α = 1 /s converges in cases 1, 2 and 5), but with less of it the
+    /// learning sees a less-damped transient and a level stays co-activated at 20 s (weaker side
+    /// above 0.005: case 4 at 10.2 /s and below, case 3 at 1.8 /s and below; at 0 /s every case,
+    /// 0.009-0.10; measured with `spine-cosim envelope` at 0.1 ms, and at 20 µs for 0 /s).
     pub rayleigh_alpha_per_s: f64,
     /// Stiffness-proportional Rayleigh damping β (s), with K0 the linear stiffness in the
     /// reference shape. Default 0 (high frequencies are damped by the integrator instead).
@@ -183,9 +207,7 @@ pub struct PlantParams {
     pub max_newton_iterations: usize,
     /// Instability bound: |Z - Z_ref| of any vertebra node beyond it gives `Unstable` (mm).
     /// Default 5 mm (a reporting choice): 2.5 times the 2 mm band the paper's controller keeps
-    /// during learning and some 60 times the largest controlled transient (0.086 mm, case 1 ramp);
-    /// with the 50 kg vertebrae it reports the uncontrolled fall at 0.70-1.90 s in every case
-    /// (20 mm would take longer than 2 s in cases 3-5).
+    /// during learning and some 55 times the largest controlled transient (0.09 mm, case 1 ramp).
     pub lateral_deflection_bound_mm: f64,
 }
 
@@ -208,9 +230,9 @@ impl Default for PlantParams {
             f_max_n: paper::F_MAX_N,
             passive_force: false,
             density_t_per_mm3: 1.1e-9,
-            vertebra_mass_t: 5e-2,
+            vertebra_mass_t: 1.8e-3,
             carried_mass_from_loads: true,
-            vertebra_radius_of_gyration_mm: 35.0 / 6f64.sqrt(),
+            vertebra_radius_of_gyration_mm: 75.0,
             rayleigh_alpha_per_s: 50.0,
             rayleigh_beta_s: 0.0,
             rho_infinity: 0.8,

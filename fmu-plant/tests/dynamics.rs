@@ -177,8 +177,14 @@ fn mass_proportional_damping_decays_the_lowest_mode_at_half_alpha() {
 
 #[test]
 fn undamped_small_vibration_keeps_its_energy_over_1000_periods() {
+    // The first defaults' masses (50 kg, the 35 mm block's radius of gyration), where the bound
+    // below was analysed. With the trunk-slice defaults (1.8 kg, r = 75 mm) the same run drifts by
+    // 3.0e-3 (measured): the lowest period is shorter, so h is, and the round-off floor of the
+    // accepted Newton residual (∝ largest lumped mass / βh², see below) is larger.
     let params = PlantParams {
         loads_n: [0.0; 5],
+        vertebra_mass_t: 0.05,
+        vertebra_radius_of_gyration_mm: 35.0 / 6f64.sqrt(),
         rayleigh_alpha_per_s: 0.0,
         rayleigh_beta_s: 0.0,
         rho_infinity: 1.0,
@@ -277,6 +283,9 @@ fn a_small_load_settles_at_the_static_equilibrium() {
     let params = PlantParams {
         loads_n: [20.0, 0.0, 0.0, 0.0, 0.0],
         vertebra_mass_t: 1e-3,
+        // The 35 mm block's radius of gyration, with which the decay below was measured (with the
+        // trunk slice's 75 mm the rotary inertia is 28 times larger and 2.5e-9 mm is left at 8 s).
+        vertebra_radius_of_gyration_mm: 35.0 / 6f64.sqrt(),
         ..PlantParams::default()
     };
     let plant = Plant::new(params).unwrap();
@@ -335,9 +344,11 @@ fn one_long_call_equals_many_short_calls() {
         "one call vs 50 calls: largest difference {diff:e} mm (or rad), largest |u| {scale:e}"
     );
     // Same sub-steps; only the Newton iterates can differ (the modified-Newton matrix is
-    // refreshed at other iterates). Achieved 1.1e-14 mm on displacements up to 0.22 mm; 1e-13 leaves
-    // room for a different iteration count and catches any change of the sub-stepping.
-    assert!(diff < 1e-13, "difference {diff}");
+    // refreshed at other iterates). Achieved 1.9e-12 mm on displacements up to 0.72 mm with the
+    // trunk-slice defaults (1.1e-14 on 0.22 mm with the first defaults' 50 kg, which move less in
+    // the 50 ms); 1e-11 leaves room for a different iteration count, is far below the Newton
+    // increment tolerance (1e-8 mm) and catches any change of the sub-stepping.
+    assert!(diff < 1e-11, "difference {diff}");
     assert!((a.time_s - 0.05).abs() < 1e-15 && (b.time_s - 0.05).abs() < 1e-12);
 }
 

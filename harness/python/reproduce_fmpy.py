@@ -129,7 +129,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, default=Path("results/python"), help="output folder")
     parser.add_argument("--cases", type=int, nargs="+", default=CASES, choices=CASES, help="load cases of Table 1")
     parser.add_argument("--stop", type=float, default=20.0, help="stop time (s)")
-    parser.add_argument("--step", type=float, default=1e-3, help="communication step (s)")
+    parser.add_argument("--step", type=float, default=1e-4, help="communication step (s; the FMUs' default)")
     parser.add_argument("--algorithm", choices=["jacobi", "gauss-seidel"], default="jacobi")
     parser.add_argument("--set", type=parse_set, action="append", default=[], metavar="INSTANCE.VARIABLE=VALUE",
                         help="a parameter over the case's, e.g. plant.mass.vertebra=0.001 (repeatable)")

@@ -65,7 +65,7 @@ fn a_short_search_brackets_the_step_with_the_real_fmus() {
     let Some(controller) = dist::fmu("NeuroFuzzyController") else {
         return;
     };
-    // 2 s of case 3 on the FMUs' defaults: at 1 ms the loop is within 0.05 mm and the weaker
+    // 2 s of case 3 on the FMUs' defaults: at 0.1 ms the loop is within 0.05 mm and the weaker
     // side below 0.02 (it settles further by 20 s); at 50 ms an exchange is far slower than the
     // column's fall and the plant stops the run at its instability bound.
     let out = spine_cosim(&[
@@ -77,7 +77,7 @@ fn a_short_search_brackets_the_step_with_the_real_fmus() {
         "--vary",
         "step",
         "--from",
-        "1e-3",
+        "1e-4",
         "--to",
         "5e-2",
         "--stop",
@@ -112,11 +112,11 @@ fn a_short_search_brackets_the_step_with_the_real_fmus() {
     assert_eq!(probes[0]["value"], 5e-2);
     assert_eq!(probes[0]["passed"], false);
     assert!(probes[0]["detail"].as_str().unwrap().contains("unstable"));
-    assert_eq!(probes[1]["value"], 1e-3);
+    assert_eq!(probes[1]["value"], 1e-4);
     assert_eq!(probes[1]["passed"], true, "{}", probes[1]["detail"]);
     let pass = e["largest_passing"].as_f64().unwrap();
     let fail = e["smallest_failing"].as_f64().unwrap();
-    assert!((1e-3..5e-2).contains(&pass) && pass < fail && fail <= 5e-2);
+    assert!((1e-4..5e-2).contains(&pass) && pass < fail && fail <= 5e-2);
     for p in probes {
         let v = p["value"].as_f64().unwrap();
         assert_eq!(p["passed"].as_bool().unwrap(), v <= pass, "{p}");

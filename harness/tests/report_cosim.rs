@@ -24,7 +24,7 @@ fn a_short_controlled_run_and_an_uncontrolled_run_fill_the_report_types() {
         ..Default::default()
     };
     let run = controlled(&paths, &s, 1, ControllerKind::NeuroFuzzy).unwrap();
-    // Recorded every step over 1 s at 1 ms: 1001 rows.
+    // Recorded 1 ms apart (every 10 steps of 0.1 ms) over 1 s: 1001 rows.
     assert_eq!(run.history.time_s.len(), 1001);
     assert_eq!(run.stop_time_s, 1.0);
     assert!(
@@ -78,10 +78,10 @@ fn the_perturbation_applies_and_removes_the_extra_load_during_one_run() {
         l1(i1)
     );
     assert!(p.max_abs_error_mm.is_finite() && p.max_abs_error_mm > 0.0);
-    // 100 N on exactly the 500 steps from 2 s to 2.5 s, none before or after.
+    // 100 N on exactly the 5000 steps of 0.1 ms from 2 s to 2.5 s, none before or after.
     assert_eq!(
         h.extra_load_l1_n.iter().filter(|&&x| x == 100.0).count(),
-        500
+        5000
     );
     assert_eq!(h.extra_load_l1_n[i0 - 1], 0.0);
     assert_eq!(h.extra_load_l1_n[i0], 100.0);

@@ -6,9 +6,9 @@
 //! PidController.fmu), else `<repo>/dist` (`cargo xtask dist`). Without them the tests print a
 //! skip notice and pass, unless `SPINE_REQUIRE_ALL=1`, where they fail.
 //!
-//! All runs use the FMUs' default parameters (SpinePlant: 50 kg vertebrae plus the carried mass,
-//! damping 50 /s; NeuroFuzzyController: n = 2, σ = 0.2, η = 1 /s), the defaults chosen for both
-//! algorithms at a 1 ms exchange (fmu-controller/README.md, examples/search_defaults.rs).
+//! All runs use the FMUs' default parameters (SpinePlant: 1.8 kg trunk slices plus the carried
+//! mass, damping 50 /s; NeuroFuzzyController: n = 2, σ = 0.2, η = 1 /s) and the default exchange
+//! step (0.1 ms, `fmu_plant::DEFAULT_EXCHANGE_STEP_S`).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -155,7 +155,7 @@ fn a_pythonfmu_controller_holds_the_posture() {
     let experiment = Experiment {
         start: 0.0,
         stop: 20.0,
-        step: 0.001,
+        step: fmu_plant::DEFAULT_EXCHANGE_STEP_S,
         algorithm: Algorithm::Jacobi,
         record_every: 100,
         tolerance: None,

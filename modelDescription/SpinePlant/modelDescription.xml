@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SpinePlant" guid="{94ddfe8f-b4d6-504c-95e8-37d03a88ab7e}" description="2D corotational beam-column FE model of the lumbar spine (frontal plane, L1-S1) with ten Hill muscles and ramped gravity loads (Sharifzadeh-Kermani et al. 2020)" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SpinePlant" guid="{6abcc9c5-0174-504d-91d5-10004d8f7150}" description="2D corotational beam-column FE model of the lumbar spine (frontal plane, L1-S1) with ten Hill muscles and ramped gravity loads (Sharifzadeh-Kermani et al. 2020)" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SpinePlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -56,7 +56,7 @@
     <Category name="logStatusFatal" description="Messages that accompany fmi2Fatal"/>
     <Category name="logAll" description="All messages"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="20.0" stepSize="0.01"/>
+  <DefaultExperiment startTime="0.0" stopTime="20.0" stepSize="0.0001"/>
   <VendorAnnotations>
     <Tool name="fmi-export">
       <StepSizeLimits maxCommunicationStepSize="100.0"/>
@@ -176,19 +176,19 @@
       <Real unit="t/mm3" min="0.0" max="1e-7" start="1.1e-9"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="mass.vertebra" valueReference="28" description="Lumped mass at each vertebra node L1..L5 (t = 1000 kg; 1e-3 t = 1 kg); with the carried mass it sets how fast the unstable open-loop column falls" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="t" min="0.0" max="1.0" start="0.05"/>
+    <ScalarVariable name="mass.vertebra" valueReference="28" description="Mass moving with each vertebra node L1..L5, the lumbar trunk slice (t = 1000 kg; default 1.8e-3 t = 1.8 kg, Pearsall et al. 1996); with the carried mass it sets how fast the unstable open-loop column falls" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="t" min="0.0" max="1.0" start="0.0018"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="mass.carried_from_loads" valueReference="29" description="Each vertebra node also carries the mass whose weight is its load, P / g (g = 9806.65 mm/s2): the upper-body mass the paper represents by forces only (case 1: 64.7 kg at L1)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="mass.vertebra_radius_of_gyration" valueReference="30" description="Radius of gyration of each vertebra mass about its node (mm), rotary inertia m r^2 (35/sqrt(6) for a 35 mm square block)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mm" min="0.0" max="10000.0" start="14.288690166235208"/>
+    <ScalarVariable name="mass.vertebra_radius_of_gyration" valueReference="30" description="Radius of gyration about its node of the mass at each vertebra node, frontal plane (mm), rotary inertia m r^2 (default 75 mm, the lumbar trunk slice&apos;s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="mm" min="0.0" max="10000.0" start="75.0"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="damping.rayleigh_alpha" valueReference="31" description="Mass-proportional Rayleigh damping alpha (1/s) in C = alpha M + beta K0, M with the carried mass (stands for the surrounding tissue&apos;s damping)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="damping.rayleigh_alpha" valueReference="31" description="Mass-proportional Rayleigh damping alpha (1/s) in C = alpha M + beta K0, M with the carried mass (the passive tissue around the column, referred to the pelvis)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" max="1000000.0" start="50.0"/>
     </ScalarVariable>
     <!-- index 33 -->

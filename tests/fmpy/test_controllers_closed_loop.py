@@ -1,5 +1,5 @@
 """Each controller FMU holds the SpinePlant FMU (case 1 of Table 1) when an independent importer (fmpy)
-couples them at a 1 ms step, in two exchange orders:
+couples them at the default 0.1 ms step, in two exchange orders:
 
 - plant-first: plant outputs(t) -> controller inputs -> controller outputs (feed-through) -> plant inputs ->
   both step (what a Gauss-Seidel master that steps the plant first does);
@@ -17,7 +17,7 @@ from fmpy.fmi2 import FMU2Slave
 LEVELS = ["L1", "L2", "L3", "L4", "L5"]
 MUSCLES = [f"{level}_{side}" for level in LEVELS for side in ("left", "right")]
 TARGET_Z_MM = [10.0, 6.2, 3.0, 1.7, 0.4]
-STEP_S = 1e-3
+STEP_S = 1e-4
 STOP_S = 3.0
 
 

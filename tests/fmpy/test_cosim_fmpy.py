@@ -61,7 +61,7 @@ def test_fmpy_master_equals_the_rust_master_csv(spine_cosim, spine_plant_fmu, ne
     rust_seconds = time.perf_counter() - started
 
     started = time.perf_counter()
-    # 20 s at 1 ms, recorded every 10 ms: spine-cosim run's defaults.
+    # 20 s at 0.1 ms, recorded every 10 ms: spine-cosim run's defaults.
     results, summary = run_case(spine_plant_fmu, neuro_fuzzy_controller_fmu, CASE, Experiment(algorithm=algorithm))
     python_seconds = time.perf_counter() - started
     assert results.failure is None, f"the fmpy run stopped: {results.failure}"

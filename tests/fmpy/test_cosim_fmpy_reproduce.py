@@ -4,9 +4,10 @@ each value: N, mm, deg, N·mm), its files are in spine-cosim's formats, and a ca
 discards ends as `missing` with the FMU's reason and an incomplete CSV, as in spine-cosim.
 
 Cases 2 and 3 with the FMUs' defaults keep this in seconds (all five complete under the defaults,
-run by hand: harness/python/README.md has the figures). The discard path is exercised with 1 kg
-vertebrae (`--set plant.mass.vertebra=0.001`, the former default), under which case 3 was measured
-to stop at t = 0.713 s.
+run by hand: harness/python/README.md has the figures). The discard path is exercised with 0.1 kg
+vertebrae (`--set plant.mass.vertebra=0.0001`) in case 1, which the loop cannot hold at the default
+0.1 ms exchange (the report's mass × step study: unstable at every step down to 0.02 ms; case 3's
+11.2 kg carried at every level hold it).
 """
 
 from __future__ import annotations
@@ -28,8 +29,8 @@ TOLERANCE = 1e-6
 SCRIPT = REPO / "harness" / "python" / "reproduce_fmpy.py"
 
 
-LIGHT_VERTEBRAE = ["--set", "plant.mass.vertebra=0.001"]
-"""1 kg vertebrae (t): the loop at the controller's defaults cannot hold case 3 with them."""
+LIGHT_VERTEBRAE = ["--set", "plant.mass.vertebra=0.0001"]
+"""0.1 kg vertebrae (t): the loop at the controller's defaults cannot hold case 1 with them at 0.1 ms."""
 
 
 def rust_run(binary, case: int, extra: list[str] = ()):
@@ -60,7 +61,7 @@ def test_reproduce_fmpy_agrees_with_spine_cosim(tmp_path):
     # With the defaults no case stops, and the exit status is 0.
     assert summary["missing"] == [], summary["missing"]
     assert done.returncode == 0, f"exit {done.returncode}:\n{done.stdout}\n{done.stderr}"
-    assert summary["info"]["algorithm"] == "jacobi" and summary["info"]["step_s"] == 1e-3
+    assert summary["info"]["algorithm"] == "jacobi" and summary["info"]["step_s"] == 1e-4
     completed = {c["case"]: c for c in summary["cases"]}
     assert sorted(completed) == cases
 
@@ -81,13 +82,13 @@ def test_reproduce_fmpy_agrees_with_spine_cosim(tmp_path):
 
 
 def test_reproduce_fmpy_stops_where_spine_cosim_stops(tmp_path):
-    """A case the plant discards (1 kg vertebrae, case 3) ends as `missing` with the FMU's reason
+    """A case the plant discards (0.1 kg vertebrae, case 1: its levels L2-L5 carry no load, so no carried mass) ends as `missing` with the FMU's reason
     and an incomplete CSV, exit status 1, at the time spine-cosim stops with the same setting."""
     fmu_path("SpinePlant"), fmu_path("NeuroFuzzyController")
     binary = require_spine_cosim(missing)
     out = tmp_path / "python"
     done = subprocess.run(
-        [sys.executable, str(SCRIPT), "--dist", str(dist_dir()), "--out", str(out), "--cases", "3", "--no-plots",
+        [sys.executable, str(SCRIPT), "--dist", str(dist_dir()), "--out", str(out), "--cases", "1", "--no-plots",
          *LIGHT_VERTEBRAE],
         cwd=REPO,
         capture_output=True,
@@ -96,9 +97,9 @@ def test_reproduce_fmpy_stops_where_spine_cosim_stops(tmp_path):
     )
     summary = json.loads((out / "summary.json").read_text(encoding="utf-8"))
     assert done.returncode == 1, f"exit {done.returncode}:\n{done.stdout}\n{done.stderr}"
-    assert summary["cases"] == [] and [m["case"] for m in summary["missing"]] == [3], summary
+    assert summary["cases"] == [] and [m["case"] for m in summary["missing"]] == [1], summary
     failure = summary["missing"][0]["failure"]
-    rust, stderr = rust_run(binary, 3, LIGHT_VERTEBRAE)
-    assert rust is None, f"spine-cosim completed case 3; fmpy's run stopped: {failure}"
+    rust, stderr = rust_run(binary, 1, LIGHT_VERTEBRAE)
+    assert rust is None, f"spine-cosim completed case 1; fmpy's run stopped: {failure}"
     assert f"t = {failure['time_s']} s" in stderr and "fmi2Discard" in failure["message"], (failure, stderr)
-    assert (out / "case-3.incomplete.csv").is_file() and not (out / "case-3.csv").exists()
+    assert (out / "case-1.incomplete.csv").is_file() and not (out / "case-1.csv").exists()

@@ -40,6 +40,10 @@ EXPECTED = {
 }
 
 
+
+STEP_S = 1e-4
+"""The spine system's default exchange step (s)."""
+
 def probe(path) -> list[dict]:
     done = subprocess.run(
         [sys.executable, "-m", "spine_fmpy.call_probe", str(path)],
@@ -77,8 +81,8 @@ def test_illegal_calls_get_error_statuses_and_the_process_survives(packaged_fmu)
 
 
 def closed_loop(plant_dir, plant_md, controller_dir, controller_md, name: str, steps: int, out: list):
-    """Case 3 at 1 ms for `steps` steps (Jacobi, as the master); appends every step's ten forces (N)
-    and five node Z (mm) to `out`."""
+    """Case 3 at the default 0.1 ms exchange for `steps` steps (Jacobi, as the master); appends every
+    step's ten forces (N) and five node Z (mm) to `out`."""
     def slave(directory, md, instance):
         fmu = FMU2Slave(guid=md.guid, unzipDirectory=directory, modelIdentifier=md.coSimulation.modelIdentifier, instanceName=instance)
         fmu.instantiate()
@@ -100,8 +104,8 @@ def closed_loop(plant_dir, plant_md, controller_dir, controller_md, name: str, s
         z = plant.getReal([pvr[n] for n in measured])
         plant.setReal([pvr[n] for n in activations], a)
         controller.setReal([cvr[n] for n in measured], z)
-        plant.doStep(k * 1e-3, 1e-3)
-        controller.doStep(k * 1e-3, 1e-3)
+        plant.doStep(k * STEP_S, STEP_S)
+        controller.doStep(k * STEP_S, STEP_S)
         out.append(plant.getReal(recorded))
     for fmu in (plant, controller):
         fmu.terminate()

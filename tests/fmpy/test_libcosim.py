@@ -1,6 +1,6 @@
 """libcosimpy (the Open Simulation Platform's libcosim with the FMI Library parser, stricter than
 fmpy's) loads every packaged FMU with no warning or error from its parser, connects SpinePlant and
-NeuroFuzzyController, runs case 3 for 20 s at 1 ms with the FMUs' default parameters, holds the
+NeuroFuzzyController, runs case 3 for 20 s at 0.1 ms with the FMUs' default parameters, holds the
 posture and settles within 2 N of the static inverse (the steady-state tolerance asked of
 every importer).
 
@@ -27,8 +27,8 @@ from spine_fmpy.paper import MUSCLES, NODES  # noqa: E402
 from spine_fmpy.rust import require_spine_cosim, run_spine_cosim, statics  # noqa: E402
 
 CASE = 3
-STEP_NS = 1_000_000
-"""1 ms, as an integer number of nanoseconds."""
+STEP_NS = 100_000
+"""0.1 ms (the FMUs' default exchange), as an integer number of nanoseconds."""
 STOP_S = 20.0
 FORCE_TOLERANCE_N = 2.0
 """The steady-state tolerance per muscle force asked of every importer."""
@@ -91,7 +91,7 @@ def test_the_parser_check_sees_a_broken_model_description(neuro_fuzzy_controller
 
 @pytest.fixture(scope="module")
 def case_3_run():
-    """libcosim's run of case 3 (the FMUs' defaults, 20 s, 1 ms): (log lines, RESULT)."""
+    """libcosim's run of case 3 (the FMUs' defaults, 20 s, 0.1 ms): (log lines, RESULT)."""
     plant, controller = fmu_path("SpinePlant"), fmu_path("NeuroFuzzyController")
     return libcosim("run", str(plant), str(controller), str(CASE), str(STOP_S), str(STEP_NS))
 

@@ -39,7 +39,7 @@ def test_spine_ssd_is_schema_valid_with_twenty_connections(tmp_path):
 
 def test_spine_ssp_runs_in_fmpy_simulate_ssp_and_holds_the_posture(tmp_path):
     # No parameter set: the FMUs' defaults, which are load case 1 of Table 1 (fmpy has Jacobi only).
-    result = simulate_ssp(str(pack(tmp_path)), stop_time=1.0, step_size=1e-3)
+    result = simulate_ssp(str(pack(tmp_path)), stop_time=1.0, step_size=1e-4)
     assert len(result) >= 1000
     names = result.dtype.names
     assert "plant.node.L1.z" in names and "controller.muscle.L1_left.activation" in names

@@ -25,13 +25,17 @@ def test_validate_reports_no_problem(spine_plant_fmu):
 def test_small_loads_with_zero_activations_settle(spine_plant_fmu):
     # 10 N per level, 50 N in all, is far below the column's ~130 N Euler load: the open-loop column
     # deflects a little and comes to rest (mass-proportional damping, see the FMU's documentation).
-    # With the default 50 kg vertebrae the heavily damped creep decays with a time constant of
-    # ≈ 6.5 s (measured: |z_dot| ≤ 1.5e-2 mm/s at 20 s, 1.4e-6 at 80 s, 6.5e-8 at 100 s, 5e-9 at
-    # 120 s), so the run lasts 120 s of model time (≈ 0.1 s wall).
+    # The creep is overdamped and decays about as k / (α m): with the first defaults' 50 kg
+    # vertebrae at a time constant of ≈ 6.5 s (measured then: |z_dot| ≤ 1.5e-2 mm/s at 20 s, 5e-9
+    # at 120 s); the default 1.8 kg slices settle sooner. The run lasts 120 s of model time at a
+    # 10 ms step (the plant alone needs no fine exchange: it sub-steps at 1 ms inside a step), not
+    # at the DefaultExperiment's 0.1 ms, which is for the closed loop.
     stop_s = 120.0
     start = {f"load.{n}.P": 10.0 for n in NODES}
     outputs = [f"node.{n}.z" for n in NODES] + [f"node.{n}.z_dot" for n in NODES]
-    result = simulate_fmu(str(spine_plant_fmu), stop_time=stop_s, start_values=start, output=outputs)
+    result = simulate_fmu(
+        str(spine_plant_fmu), stop_time=stop_s, step_size=0.01, output_interval=0.01, start_values=start, output=outputs
+    )
     assert result["time"][-1] == stop_s, "the run must reach the stop time"
     last_second = result[result["time"] >= stop_s - 1.0]
     for n in NODES:

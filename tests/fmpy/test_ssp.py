@@ -1,5 +1,5 @@
 """The repository's SSP system (systems/spine.ssd, packed with the FMUs of dist/) run for 20 s at
-1 ms by fmpy's `fmpy.ssp.simulation.simulate_ssp` converges to the steady state of the same file
+0.1 ms (the FMUs' default exchange) by fmpy's `fmpy.ssp.simulation.simulate_ssp` converges to the steady state of the same file
 in `spine-cosim run --system` and to the static inverse of `spine-cosim statics --case N`, within
 2 N per muscle. (test_master_ssp.py checks the file's schema
 and a 1 s run; this file checks the 20 s steady state.)
@@ -42,7 +42,7 @@ from spine_fmpy.rust import require_spine_cosim, run_spine_cosim, statics  # noq
 
 SSD = REPO / "systems" / "spine.ssd"
 STOP_S = 20.0
-STEP_S = 1e-3
+STEP_S = 1e-4
 FORCE_TOLERANCE_N = 2.0
 """The steady-state tolerance per muscle force asked of every importer."""
 
@@ -70,7 +70,9 @@ def test_simulate_ssp_converges_to_the_statics(case, tmp_path):
     started = time.perf_counter()
     result = simulate_ssp(str(archive), stop_time=STOP_S, step_size=STEP_S, parameter_set=parameter_set)
     seconds = time.perf_counter() - started
-    assert len(result) == round(STOP_S / STEP_S)
+    # fmpy accumulates `time += step_size`: 0.1 ms is not exact in binary, so after 200000 steps the
+    # time is a rounding short of 20 s and fmpy takes one step more.
+    assert len(result) in (round(STOP_S / STEP_S), round(STOP_S / STEP_S) + 1)
 
     targets = dict(zip(NODES, [10.0, 6.2, 3.0, 1.7, 0.4]))
     position_errors = {n: abs(result[f"plant.node.{n}.z"][-1] - t) for n, t in targets.items()}

@@ -5,7 +5,7 @@ killed by its pid mid-study costs no sample; an interrupted study resumes withou
 finished sample (the tasks the scheduler ran are counted); bad specs fail before anything runs,
 with one line naming what is wrong.
 
-The studies are short (case 3, 0.5 s and 2 s of simulated time at 1 ms) so the module runs in
+The studies are short (case 3, 0.5 s and 2 s of simulated time at 0.1 ms) so the module runs in
 tens of seconds: what is asserted is the engine, not the physics. The 16-sample grid varies EI and
 the L1 target by ±0.2 mm and includes a lateral-deflection bound of 1e-4 mm, which the plant's
 deflection passes within the first steps, so half its samples are fmi2Discard rows.
@@ -41,13 +41,13 @@ peak_force = { of = "plant.muscle.*.force", combine = "max", take = "max" }
 
 
 def grid_study(title: str, stop_s: float, parameters: str) -> str:
-    """A grid study of case 3 at 1 ms keeping OUTPUTS."""
+    """A grid study of case 3 at the default 0.1 ms keeping OUTPUTS."""
     return f"""
 title = "{title}"
 cases = [3]
 [simulation]
 stop = {stop_s}
-step = 0.001
+step = 0.0001
 [design]
 method = "grid"
 [parameters]

@@ -21,7 +21,7 @@ where the critic sees saturated signals (decided): &emacr; = clip(e, &plusmn;e<s
 e<sub>c</sub> = {E_C} mm, and &#279;&#772; = clip(&#279;, &plusmn;&#279;<sub>s</sub>). The closed-loop transients stay far below
 e<sub>c</sub> (peak |e| 0.086 mm), so it changes nothing there; it bounds how far one sample with a large error
 moves the weights. A master that starts every connector at 0.0 (e.g. fmpy's <code>simulate_ssp</code>) shows the
-L1 controller e = 10 mm at t = 0: with the raw error that one 1 ms step moved the L1 weights by about 0.6 and the
+L1 controller e = 10 mm at t = 0: with the raw error that one 1 ms step (50 kg vertebrae) moved the L1 weights by about 0.6 and the
 loop ended in a bang-bang limit cycle of a muscle pair (up to ~840 N from the static inverse);</li>
 <li>cost (Eq. 5): E = &frac12;k<sub>e</sub>r<sub>e</sub>&sup2; + &frac12;k<sub>&alpha;</sub>r<sub>&alpha;</sub>&sup2;;</li>
 <li>network (decided, the paper does not publish it): a zero-order Takagi-Sugeno system on
@@ -48,20 +48,21 @@ Decided here: &eta;, e<sub>s</sub>, &#279;<sub>s</sub>, n, &sigma;, the critic's
 <code>controller.membership_count</code> (it sets the number of weights; fixed after initialisation).</p>"#;
 
 const CLOSING: &str = r#"<h2>What it needs of the plant</h2>
-<p>Measured with the project's SpinePlant core and its defaults (50 kg vertebrae plus the carried upper-body mass
-P/g, damping 50 /s), 1 ms communication step, 20 s, all five load cases of the paper's Table 1, both exchange
-orders (plant first, and a Jacobi master's one-step delay). The network's dependence on the error rate acts as a
-velocity feedback (of order 16 N&middot;s/mm at L1); applied over a 1 ms hold it is an explicit damping term,
-stable only with heavy enough nodes: with 1 kg vertebrae the Jacobi order is unstable in cases 2 and 5.
-The defaults (&eta; = 1 /s, n = 2, &sigma; = 0.2, chosen by <code>fmu-controller/examples/search_defaults.rs</code>)
-hold every case in both orders with max |e| below 0.003 mm at 20 s, no co-activation (both muscles of a level
-above 1e-3: never; largest residual 1.1e-4) and every muscle force within 0.6 N of the plant's static inverse.
+<p>Measured with the project's SpinePlant and its defaults (at each vertebra the 1.8 kg lumbar trunk slice
+plus the carried upper-body mass P/g, damping 50 /s), the default 0.1 ms communication step, 20 s, all five
+load cases of the paper's Table 1, both exchange orders (plant first, and a Jacobi master's one-step delay):
+max |e| at most 0.0027 mm at 20 s, no co-activation (the weaker muscle of a level at most 1.8e-4) and every
+muscle force within 0.57 N of the plant's static inverse. The network's dependence on the error rate acts as
+a velocity feedback; applied over one communication step it is an explicit damping term, stable only while
+the step is short against the mass that moves with a level: with the trunk-slice masses the loop converges
+up to a 0.31 ms step (case 1, Jacobi order; 0.78 ms plant first), with 1 kg up to 0.1-0.2 ms, with 0.1 kg not
+at 0.02 ms (<code>spine-cosim envelope</code>). The defaults (&eta; = 1 /s, n = 2, &sigma; = 0.2) were chosen by
+<code>fmu-controller/examples/search_defaults.rs</code> on the first plant defaults (50 kg vertebrae, 1 ms).
 Why n = 2: at the target all four rules fire (centres &plusmn;1), so weights learned during the transient are
 unlearned there; with n = 5 (a centre rule) the outer rules keep them and a level stays co-activated (with
-n = 5, &sigma; = 0.3: case 5 L1_left 0.10 with L1_right 0.05 at 20 s).
-After a zero-input first step (every input 0.0 over the first 1 ms) the same criteria hold in every case and both
-orders (co-activation at most 1.9e-4, forces within 0.57 N); with 5 or more zero-input steps they do not
-(5 steps: co-activation up to 9e-3 at 20 s; 20 steps: limit cycles and sign patterns up to ~820 N off).</p>
+n = 5, &sigma; = 0.3, 50 kg: case 5 L1_left 0.10 with L1_right 0.05 at 20 s).
+A zero-input first step (every input 0.0 over the first step) leaves the same criteria met in every case and
+both orders (<code>fmu-controller/tests/closed_loop.rs</code>).</p>
 "#;
 
 /// The complete `_main.html`.

@@ -59,10 +59,15 @@ l&#775;_max = l0 / 0.1 s. Decided: l0 is each muscle's length in the initial geo
 length it would put about 40 N in every muscle at rest. Activations outside [0, 1] are clamped (with a
 warning once per muscle); NaN is rejected with fmi2Error.</li>
 <li><b>Dynamics</b>: the paper is quasi-static, but the open-loop posture is unstable, so the transient
-needs mass and damping. Decided: lumped vertebra masses ({VERTEBRA_KG} kg each), plus, by default, the mass
-whose weight is each node's load (P/g, the upper-body mass the paper represents by forces only:
-<code>mass.carried_from_loads</code> = {CARRIED}), plus the beam density; mass-proportional Rayleigh damping
-({ALPHA}/s, standing for the surrounding tissue); and an implicit generalised-&alpha; integrator
+needs mass and damping. Decided, physical by default: at each vertebra the mass of the lumbar trunk slice
+around it, {VERTEBRA_KG} kg (Pearsall, Reid &amp; Livingston 1996, CT of the living trunk: 2.3-2.6 % of body
+mass per lumbar level, 2.46 % on average, of a 73 kg adult), with the slice's frontal-plane radius of gyration
+{RADIUS_MM} mm (Pearsall et al.'s T12 slice: 110.5 kg&middot;cm&sup2;; an elliptic slab of the lumbar trunk's
+~0.30 m breadth: 75 mm); plus, by default, the mass whose weight is each node's load (P/g, the upper-body
+mass the paper represents by forces only: <code>mass.carried_from_loads</code> = {CARRIED}), plus the beam
+density; mass-proportional Rayleigh damping ({ALPHA}/s, the passive tissue around the column: 90 N&middot;s/m
+per lightly loaded level, within the 32-2094 N&middot;s/m Izambert et al. 2003 measured for lumbar discs; not
+taken from a measurement of lateral trunk damping, which we did not find); and an implicit generalised-&alpha; integrator
 (&rho;&infin; = {RHO}) with Newton iterations on the corotational tangent, in internal sub-steps of at most
 {SUBSTEP_MS} ms inside each communication step (halved on Newton failure). All are parameters below.</li>
 <li><b>Instability</b>: when a vertebra's lateral deflection from its reference Z exceeds
@@ -83,7 +88,11 @@ shear normal to it (+ toward +Z), the bending moment, and the follower-load angl
 <li>Parameters are fixed: set them before or during initialisation; they are applied, and checked, when
 initialisation ends (an invalid combination gives fmi2Error with the reason logged).</li>
 <li>Any positive communication step is accepted (canHandleVariableCommunicationStepSize); steps must follow
-each other in time. The default experiment is 0-20 s with a 10 ms step.</li>
+each other in time. The default experiment is 0-20 s with a {STEP_MS} ms step: with the trunk-slice masses
+the neuro-fuzzy controller's loop converges in every load case and both exchange orders up to about
+0.31 ms (case 1, Jacobi), and the default keeps a factor of three below it. The first defaults (50 kg per
+vertebra, which let the loop hold at 1 ms) remain a parameter setting: <code>mass.vertebra</code> = 0.05,
+<code>mass.vertebra_radius_of_gyration</code> = 14.2887.</li>
 <li>FMU states can be saved, restored and serialised (canGetAndSetFMUstate, canSerializeFMUstate): a
 restored state continues bit-identically, also in another process.</li>
 <li>Log categories: logEvents, logStatusWarning, logStatusDiscard, logStatusError, logStatusFatal, logAll.
@@ -102,6 +111,10 @@ follower load: implications for the role of muscles. J. Biomech. Eng. 123:212-21
 <li>Crisfield MA (1991). Non-linear Finite Element Analysis of Solids and Structures, Vol. 1. Wiley.</li>
 <li>Chung J, Hulbert GM (1993). A time integration algorithm for structural dynamics with improved
 numerical dissipation: the generalized-&alpha; method. J. Appl. Mech. 60:371-375.</li>
+<li>Pearsall DJ, Reid JG, Livingston LA (1996). Segmental inertial parameters of the human trunk as
+determined from computed tomography. Ann. Biomed. Eng. 24:198-210.</li>
+<li>Izambert O, Mitton D, Thourot M, Lavaste F (2003). Dynamic stiffness and damping of human intervertebral
+disc using axial oscillatory displacement under a free mass system. Eur. Spine J. 12:562-566.</li>
 <li>Zajac FE (1989). Muscle and tendon: properties, models, scaling, and application to biomechanics and
 motor control. Crit. Rev. Biomed. Eng. 17:359-411.</li>
 <li>Modelica Association (2014). Functional Mock-up Interface for Model Exchange and Co-Simulation,
@@ -116,7 +129,18 @@ pub fn main_html() -> String {
     let d = Described::<SpinePlant>::try_new().expect("the SpinePlant variable table is valid");
     let p = fmu_plant::PlantParams::default();
     let mut out = HEAD
-        .replace("{VERTEBRA_KG}", &format!("{}", p.vertebra_mass_t * 1000.0))
+        .replace(
+            "{VERTEBRA_KG}",
+            &format!("{}", (p.vertebra_mass_t * 1e6).round() / 1e3),
+        )
+        .replace(
+            "{RADIUS_MM}",
+            &format!("{}", p.vertebra_radius_of_gyration_mm),
+        )
+        .replace(
+            "{STEP_MS}",
+            &format!("{}", fmu_plant::DEFAULT_EXCHANGE_STEP_S * 1e3),
+        )
         .replace("{CARRIED}", &p.carried_mass_from_loads.to_string())
         .replace("{ALPHA}", &format!("{}", p.rayleigh_alpha_per_s))
         .replace("{RHO}", &format!("{}", p.rho_infinity))

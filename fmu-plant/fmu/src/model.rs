@@ -178,7 +178,7 @@ impl Model for SpinePlant {
                 start_time: 0.0,
                 stop_time: 20.0,
                 tolerance: None,
-                step_size: Some(0.01),
+                step_size: Some(fmu_plant::DEFAULT_EXCHANGE_STEP_S),
             },
             can_handle_variable_communication_step_size: true,
             max_communication_step_size_s: MAX_COMMUNICATION_STEP_S,

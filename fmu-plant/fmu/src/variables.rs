@@ -220,8 +220,8 @@ fn parameters() -> Vec<V> {
     ));
     v.push(param!(
         "mass.vertebra",
-        "Lumped mass at each vertebra node L1..L5 (t = 1000 kg; 1e-3 t = 1 kg); with the carried mass it sets how fast the \
-         unstable open-loop column falls",
+        "Mass moving with each vertebra node L1..L5, the lumbar trunk slice (t = 1000 kg; default 1.8e-3 t = 1.8 kg, \
+         Pearsall et al. 1996); with the carried mass it sets how fast the unstable open-loop column falls",
         units::TONNE,
         Some(0.0),
         Some(MAX_VERTEBRA_MASS_T),
@@ -240,7 +240,8 @@ fn parameters() -> Vec<V> {
     ));
     v.push(param!(
         "mass.vertebra_radius_of_gyration",
-        "Radius of gyration of each vertebra mass about its node (mm), rotary inertia m r^2 (35/sqrt(6) for a 35 mm square block)",
+        "Radius of gyration about its node of the mass at each vertebra node, frontal plane (mm), rotary inertia m r^2 \
+         (default 75 mm, the lumbar trunk slice's)",
         units::MM,
         Some(0.0),
         Some(MAX_LENGTH_MM),
@@ -249,7 +250,7 @@ fn parameters() -> Vec<V> {
     v.push(param!(
         "damping.rayleigh_alpha",
         "Mass-proportional Rayleigh damping alpha (1/s) in C = alpha M + beta K0, M with the carried mass \
-         (stands for the surrounding tissue's damping)",
+         (the passive tissue around the column, referred to the pelvis)",
         units::PER_S,
         Some(0.0),
         Some(MAX_RAYLEIGH_ALPHA_PER_S),

@@ -139,7 +139,8 @@ class Experiment:
 
     start: float = 0.0
     stop: float = 20.0
-    step: float = 1e-3
+    step: float = 1e-4
+    """The spine system's default exchange (the FMUs' DefaultExperiment, 0.1 ms)."""
     algorithm: str = "jacobi"
     record_every: int | None = None
 

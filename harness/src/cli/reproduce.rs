@@ -13,7 +13,9 @@ use std::time::Instant;
 use anyhow::Context;
 use clap::Args;
 
-use crate::report::cosim::{CosimSettings, FmuPaths, run_cosim};
+use crate::report::cosim::{
+    CosimSettings, DETAILED_RECORD_INTERVAL_S, FmuPaths, RECORD_INTERVAL_S, run_cosim, steps_per,
+};
 use crate::report::data::Reproduction;
 use crate::report::{Status, run, write_report};
 
@@ -31,17 +33,17 @@ pub struct ReproduceArgs {
     #[arg(long, value_name = "S", default_value_t = 20.0)]
     pub stop: f64,
     /// Communication step, s.
-    #[arg(long, value_name = "H", default_value_t = 0.001)]
+    #[arg(long, value_name = "H", default_value_t = super::run::DEFAULT_STEP_S)]
     pub step: f64,
     /// A plant FMU parameter over its default for every co-simulation, e.g.
     /// `--plant-param mass.vertebra=0.05` (repeatable; listed in the report's decisions).
     #[arg(long = "plant-param", value_name = "NAME=VALUE", value_parser = parse_binding)]
     pub plant_params: Vec<(String, String)>,
-    /// Include the vertebra mass × exchange step study (case 1 at 0.1, 1, 2 and 50 kg per level
-    /// over a few steps, each settling and then perturbed): convergence, peak |e|, time to
-    /// |e| < 0.01 mm, peak muscle force and the perturbation verdict per cell.
+    /// Leave out the vertebra mass × exchange step study (case 1 at 0.1, 1, 2 and 50 kg per
+    /// level over a few steps, each settling and then perturbed: convergence, peak |e|, time to
+    /// |e| < 0.01 mm, peak muscle force and the perturbation verdict per cell).
     #[arg(long)]
-    pub mass_step_study: bool,
+    pub skip_mass_step_study: bool,
 }
 
 /// `NAME=VALUE` → (name, value).
@@ -71,9 +73,10 @@ pub fn run(args: &ReproduceArgs, out: &mut dyn Write) -> anyhow::Result<()> {
         let settings = CosimSettings {
             stop_s: args.stop,
             step_s: args.step,
+            record_every_detailed: steps_per(DETAILED_RECORD_INTERVAL_S, args.step),
+            record_every: steps_per(RECORD_INTERVAL_S, args.step),
             plant_overrides: args.plant_params.clone(),
-            dynamics: args
-                .mass_step_study
+            dynamics: (!args.skip_mass_step_study)
                 .then(crate::report::dynamics::DynamicsGrid::default),
             ..Default::default()
         };

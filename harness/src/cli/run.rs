@@ -27,8 +27,9 @@ pub enum AlgorithmArg {
     GaussSeidel,
 }
 
-/// Default communication step of `spine-cosim run` and `spine-cosim envelope` (s).
-pub const DEFAULT_STEP_S: f64 = 0.001;
+/// Default communication step of `spine-cosim run`, `envelope` and `reproduce` (s): the spine
+/// system's default exchange, `fmu_plant::DEFAULT_EXCHANGE_STEP_S`.
+pub const DEFAULT_STEP_S: f64 = fmu_plant::DEFAULT_EXCHANGE_STEP_S;
 
 /// Arguments of `spine-cosim run`.
 ///

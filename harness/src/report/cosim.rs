@@ -60,15 +60,15 @@ impl FmuPaths {
 pub struct CosimSettings {
     /// Stop time, s (the paper: 20 s).
     pub stop_s: f64,
-    /// Communication step, s (1 ms: the exchange the plant's masses and damping were chosen to
-    /// hold at in both coupling orders; the paper publishes none).
+    /// Communication step, s (default: the spine system's default exchange).
     pub step_s: f64,
     /// Coupling algorithm.
     pub algorithm: Algorithm,
     /// Record every k steps for the runs whose histories are plotted over 0-0.5 s (case 1 with
-    /// the NeuroFuzzyController): 1 keeps every step.
+    /// the NeuroFuzzyController): 1 keeps every step; default 1 ms apart.
     pub record_every_detailed: usize,
-    /// Record every k steps for the other runs (only their end state and max |e| are reported).
+    /// Record every k steps for the other runs (only their end state and max |e| are reported);
+    /// default 10 ms apart.
     pub record_every: usize,
     /// Loads P at L1 of the sweep, N (the paper's range for case 2, 150-750 N, in steps of 50 N).
     pub sweep_loads_n: Vec<f64>,
@@ -85,14 +85,25 @@ pub struct CosimSettings {
     pub dynamics: Option<super::dynamics::DynamicsGrid>,
 }
 
+/// Time between recorded rows of the runs whose histories are plotted (Fig. 3), s.
+pub const DETAILED_RECORD_INTERVAL_S: f64 = 1e-3;
+/// Time between recorded rows of the other runs, s.
+pub const RECORD_INTERVAL_S: f64 = 1e-2;
+
+/// Communication steps of `step_s` in `interval_s` (at least 1).
+pub fn steps_per(interval_s: f64, step_s: f64) -> usize {
+    ((interval_s / step_s).round() as usize).max(1)
+}
+
 impl Default for CosimSettings {
     fn default() -> Self {
+        let step_s = crate::cli::run::DEFAULT_STEP_S;
         CosimSettings {
             stop_s: 20.0,
-            step_s: 1e-3,
+            step_s,
             algorithm: Algorithm::Jacobi,
-            record_every_detailed: 1,
-            record_every: 10,
+            record_every_detailed: steps_per(DETAILED_RECORD_INTERVAL_S, step_s),
+            record_every: steps_per(RECORD_INTERVAL_S, step_s),
             sweep_loads_n: (0..13).map(|i| 150.0 + 50.0 * f64::from(i)).collect(),
             perturbation_load_n: super::reference::PERTURBATION_LOAD_N,
             perturbation_duration_s: super::reference::PERTURBATION_DURATION_S,

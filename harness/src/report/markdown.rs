@@ -562,7 +562,7 @@ fn dynamics_section(o: &mut String, rep: &Reproduction) {
         let _ = writeln!(
             o,
             "The vertebra mass × exchange step study is left out of this reproduction \
-             (`spine-cosim reproduce --mass-step-study` includes it).\n"
+             (`spine-cosim reproduce` without `--skip-mass-step-study` includes it).\n"
         );
         return;
     };

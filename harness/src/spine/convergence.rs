@@ -17,7 +17,7 @@ use serde::{Deserialize, Serialize};
 
 use super::{CONTROLLER, PLANT};
 
-/// What converging means (the issue-10 criterion by default).
+/// What converging means (by default: below 0.01 mm at the end, no co-activation).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Criteria {
     /// Largest |e| over the five nodes allowed at the end of the run (before the split), mm.

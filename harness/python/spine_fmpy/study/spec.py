@@ -14,7 +14,7 @@ mm, N, s, ...):
 
     [simulation]
     stop = 20.0                        # s
-    step = 0.001                       # s, communication step
+    step = 0.0001                      # s, communication step (default: the FMUs' 0.1 ms)
     algorithm = "jacobi"               # or "gauss-seidel"
     record_every = 10                  # steps between recorded rows (default: every 10 ms)
     method = "cosimulation"            # or "statics": steady state from `spine-cosim statics`
@@ -268,7 +268,7 @@ def _simulation(table, fail) -> tuple[Experiment, str]:
         fail(f"[simulation] record_every = {record_every!r}: expected an integer ≥ 1 (steps)")
     experiment = Experiment(
         stop=_number(table.get("stop", 20.0), "[simulation] stop", fail),
-        step=_number(table.get("step", 1e-3), "[simulation] step", fail),
+        step=_number(table.get("step", 1e-4), "[simulation] step", fail),
         algorithm=table.get("algorithm", "jacobi"),
         record_every=record_every,
     )
