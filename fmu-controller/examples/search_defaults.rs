@@ -3,7 +3,8 @@
 //! stops at its first failure.
 //!
 //! `cargo run --release -p fmu-controller --example search_defaults -- [name=v1,v2,...]...`
-//! with names `plant.mass` (t), `plant.damping` (1/s), `plant.bound` (mm), `plant.carried` (0|1) and any
+//! with names `plant.mass` (t), `plant.radius` (the vertebra's radius of gyration, mm), `plant.damping`
+//! (1/s), `plant.bound` (mm), `plant.carried` (0|1) and any
 //! neuro-fuzzy parameter by its FMU name (`controller.eta`, `controller.membership_width`, ...).
 //! `SEARCH_FULL=1` runs every check even after a failure (for the table of a chosen candidate);
 //! `SEARCH_PID=1` also checks the PID defaults on the candidate plant; `SEARCH_STABILITY_ONLY=1` drops the
@@ -11,7 +12,8 @@
 //! zero-input steps instead of 1.
 //!
 //! Requirements (units mm, N, s): R1 uncontrolled: `Unstable` within 2 s, every case; R2 neuro-fuzzy,
-//! 1 ms exchange, 20 s, every case, plant-first and Jacobi order: max |e| < 0.05 mm at 20 s, no level with
+//! at the spine system's default exchange step ([`fmu_plant::DEFAULT_EXCHANGE_STEP_S`], 0.1 ms), 20 s,
+//! every case, plant-first and Jacobi order: max |e| < 0.05 mm at 20 s, no level with
 //! both activations > 1e-3, every muscle force within 2 N of the static inverse; R4 case 1 settled, then
 //! +100 N at L1 from 10 s for 0.5 s: |e| < 2 mm throughout, back within 0.05 mm at 20 s; R5 the R2
 //! criteria after a disturbed start: the controller's inputs are 0.0 over the first step (a master that
@@ -44,6 +46,7 @@ fn plant_params(case: u8, c: &Candidate) -> PlantParams {
     for (k, v) in &c.plant {
         match k.as_str() {
             "plant.mass" => p.vertebra_mass_t = *v,
+            "plant.radius" => p.vertebra_radius_of_gyration_mm = *v,
             "plant.damping" => p.rayleigh_alpha_per_s = *v,
             "plant.bound" => p.lateral_deflection_bound_mm = *v,
             "plant.carried" => p.carried_mass_from_loads = *v != 0.0,
@@ -89,7 +92,7 @@ fn check(
         params,
         controller,
         targets,
-        1e-3,
+        fmu_plant::DEFAULT_EXCHANGE_STEP_S,
         20.0,
         &extra,
         exchange,

@@ -90,7 +90,7 @@ fn describe(name: &str, case: u8, exchange: Exchange, s: &Steady) -> String {
         .collect();
     format!(
         "{name} {exchange:?} case {case}: t = {:.3} s, max|e| at end {:.2e} mm, last 1 s {:.2e} mm, peak {:.3} mm, \
-         settled at {:?} s, failure {:?}; max |F - F_inverse| {:.3} N, net lateral gap {:.3} N, co-activation {:.2e}\n  {}\n",
+         settled at {:?} s, failure {:?}; max |F - F_inverse| {:.2e} N, net lateral gap {:.2e} N, co-activation {:.2e}\n  {}\n",
         s.r.time_s,
         s.r.final_max_error_mm,
         s.r.last_second_max_error_mm,
@@ -141,7 +141,7 @@ fn pid() -> Box<dyn Controller> {
 #[test]
 fn neuro_fuzzy_controller_holds_all_five_cases_in_both_orders_at_the_static_inverse() {
     // The acceptance runs' steady-state criterion. Measured with the defaults (both orders): max |e| at 20 s
-    // ≤ 2.7e-3 mm, co-activation ≤ 1.1e-4, every muscle force within 0.56 N of the static inverse.
+    // ≤ 2.7e-3 mm, co-activation ≤ 1.9e-4, every muscle force within 0.57 N of the static inverse.
     check_all_cases(&neuro_fuzzy, "neuro-fuzzy", 0, &|s| {
         s.coactivation <= COACTIVATION && s.force_gap_n <= FORCE_TOLERANCE_N
     });
@@ -165,12 +165,12 @@ fn neuro_fuzzy_controller_reaches_the_static_inverse_after_a_zero_input_first_st
 
 #[test]
 fn pid_controller_holds_all_five_cases_in_both_orders_at_the_static_inverse() {
-    // Measured with the trunk-slice masses at 0.1 ms: max |e| over the last second ≤ 3.0e-6 mm
-    // (case 1; the light L2-L5 slices keep a residual oscillation of that size under the PID's
-    // derivative term), force and net lateral gaps ≤ 1e-3 N; it never co-activates (by
-    // construction). (With the first defaults' 50 kg at 1 ms: |e| ~ 1e-10 mm, gaps ≤ 1e-6 N.)
+    // Measured with the defaults (both orders): max |e| over the last second ≤ 1.1e-10 mm, force
+    // and net lateral gaps ≤ 7e-8 N: the PID's integrators leave |e| ~ 1e-10 mm, and it never
+    // co-activates (by construction). (While the plant's Newton iteration accepted residuals of
+    // up to 4e-5 N at the 0.1 ms step, those left a 3e-6 mm jitter and 1e-3 N gaps.)
     check_all_cases(&pid, "PID", 0, &|s| {
-        s.coactivation == 0.0 && s.force_gap_n <= 5e-3 && s.lateral_gap_n <= 5e-3
+        s.coactivation == 0.0 && s.force_gap_n <= 1e-4 && s.lateral_gap_n <= 1e-4
     });
 }
 
@@ -214,8 +214,8 @@ fn check_perturbation(make: &dyn Fn() -> Box<dyn Controller>, name: &str, exchan
 
 #[test]
 fn both_controllers_reject_the_paper_s_perturbation_in_both_orders() {
-    // Measured peaks over the run: neuro-fuzzy 0.086 mm (from the load ramp; the perturbation stays
-    // below it), PID 0.347 mm.
+    // Measured peaks over the run: neuro-fuzzy 0.089 mm (from the load ramp; the perturbation stays
+    // below it), PID 0.319 mm.
     for exchange in [Exchange::PlantFirst, Exchange::Jacobi] {
         check_perturbation(&neuro_fuzzy, "neuro-fuzzy", exchange);
         check_perturbation(&pid, "PID", exchange);

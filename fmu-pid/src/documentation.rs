@@ -21,13 +21,13 @@ step the inputs are held and &int;e grows by e&middot;h.</p>
 const PARAMETERS: &str = r#"<p>All tunable between steps; their defaults are in the table below. Measured with these defaults and the
 project's SpinePlant and its defaults (at each vertebra the 1.8 kg lumbar trunk slice plus the carried upper-body
 mass P/g, mass-proportional damping 50 /s) at the default 0.1 ms communication step, 20 s, all five load cases of
-the paper's Table 1: every case settles within about 1 s, max |e| over the last second at most 3e-6 mm (a
-residual oscillation of the light lower slices under the derivative term), steady forces equal to the plant's
-static inverse within 1e-3 N, both when the controller sees the plant's current outputs (a master that steps
-the plant first) and with a Jacobi master's one-step delay; the +100 N, 0.5 s perturbation at L1 (paper Fig. 7)
-stays within the paper's 2 mm. The gains were chosen on the first plant defaults (50 kg vertebrae, 1 ms step;
-there |e| ~ 1e-10 mm) and are small on purpose: a derivative gain over a step's hold is explicit damping, and
-with 50 /s damping the light lower vertebrae limit-cycle at about 0.1 mm with Kp = 0.5 /mm there.</p>"#;
+the paper's Table 1: every case settles within about 1 s, max |e| over the last second at most 1.1e-10 mm, steady
+forces equal to the plant's static inverse within 1e-7 N, both when the controller sees the plant's current outputs
+(a master that steps the plant first) and with a Jacobi master's one-step delay; the +100 N, 0.5 s perturbation at
+L1 (paper Fig. 7) stays below the load ramp's 0.32 mm peak, within the paper's 2 mm. The gains were chosen on the
+first plant defaults (50 kg vertebrae, 1 ms step) and hold unchanged on these. They are small on purpose: a
+derivative gain over a step's hold is explicit damping, and with 50 /s damping the light lower vertebrae limit-cycle
+at about 0.1 mm with Kp = 0.5 /mm there.</p>"#;
 
 /// The complete `_main.html`.
 pub fn main_html() -> String {

@@ -8,7 +8,8 @@
 //!
 //! Newton reuses work: the factorised iteration matrix is kept (in the plant's workspace) across
 //! iterations and steps and refreshed only when the residual stops contracting fast (modified
-//! Newton with automatic refresh); convergence is always judged on the true residual. A refresh
+//! Newton with automatic refresh); convergence is always judged on the true residual, against the
+//! requested tolerance, or at its round-off once a fresh matrix no longer reduces it. A refresh
 //! only records where the matrix is to be built; it is assembled and factorised when a Newton
 //! iteration first needs it, so a sub-step whose predictor is accepted factorises nothing (and
 //! the matrix, when built, is the one an immediate refresh would have built, bit for bit).
@@ -555,15 +556,19 @@ impl Plant {
         for i in 0..n {
             ws.u[i] = ws.un[i] + h * ws.vn[i] + 0.5 * h * h * ws.an[i];
         }
-        let max_mass = self.mass.iter().fold(0.0f64, |m, &x| m.max(x));
         let ref_force: f64 = p.loads_n.iter().map(|x| x.abs()).sum::<f64>()
             + extra.force_n.iter().map(|x| x.abs()).sum::<f64>()
             + extra.moment_nmm.iter().map(|x| x.abs()).sum::<f64>()
             + p.f_max_n
                 * (1.5 * act.iter().sum::<f64>() + if p.passive_force { 10.0 } else { 0.0 });
-        // Round-off floor of the residual: inertia and force terms at 1e-14 / 1e-13 relative.
-        let base_tol = p.newton_tolerance_n + 1e-14 * max_mass / bh2 + 1e-13 * ref_force;
+        // Converged at the requested tolerance, with the loads' and muscle forces' round-off.
+        let tol = p.newton_tolerance_n + 1e-13 * ref_force;
+        // Coarse bound of the residual's round-off: the inertia term m a, formed from
+        // (u - u_n - h v_n)/βh², with the largest lumped mass and (1 mm + |u|), at 1e-14 relative.
+        let max_mass = self.mass.iter().fold(0.0f64, |m, &x| m.max(x));
+        let inertia_round_off = 1e-14 * max_mass / bh2;
         let mut prev_norm = f64::INFINITY;
+        let mut last_solve_fresh = false;
         let mut stale_iters = 0usize;
         for it in 0..=p.max_newton_iterations {
             // Kinematics of the iterate and α-point quantities.
@@ -578,23 +583,32 @@ impl Plant {
             if !norm.is_finite() {
                 return Err(StepFailure::Newton { residual: norm });
             }
-            let tol = base_tol + 1e-14 * max_mass / bh2 * inf_norm(&ws.u);
             // The predictor is accepted at `tol`. Once iterating, go on to tol/10 (one cheap
             // modified-Newton iteration, usually) so that the next steps start below `tol` and
-            // need no iteration at all; accept at `tol` when the iterates stagnate (round-off).
+            // need no iteration at all; accept at `tol` when the iterates stagnate.
             let target = if it == 0 { tol } else { 0.1 * tol };
-            if norm <= target
-                || (norm <= tol && (norm > 0.5 * prev_norm || it == p.max_newton_iterations))
-            {
+            let stagnating = norm > 0.5 * prev_norm || it == p.max_newton_iterations;
+            // Below the round-off of its terms the residual cannot go: a correction from a matrix
+            // built at the previous iterate that no longer halves it means the iterate is there,
+            // and it is accepted if within the bound of that round-off. The round-off is detected,
+            // not added to `tol`: a bound sized for the largest mass (a rotary inertia, in
+            // t·mm²) and a 1 mm motion, added to every dof's tolerance, would let a small
+            // vibration's residual do work comparable to its energy.
+            let at_round_off = last_solve_fresh
+                && stagnating
+                && norm <= tol + inertia_round_off * (1.0 + inf_norm(&ws.u));
+            if norm <= target || (norm <= tol && stagnating) || at_round_off {
                 return self.check_deflection(ws);
             }
             if it == p.max_newton_iterations {
                 return Err(StepFailure::Newton { residual: norm });
             }
+            last_solve_fresh = refresh;
             if !refresh && norm > 0.25 * prev_norm {
                 // Stale matrix contracting too slowly: rebuild at this iterate.
                 ws.defer_matrix_here(act, h);
                 stale_iters = 0;
+                last_solve_fresh = true;
             } else if !refresh {
                 stale_iters += 1;
             } else {

@@ -195,7 +195,10 @@ pub struct PlantParams {
     /// Smallest sub-step of the halving on Newton failure (s), default 1e-6 s; below it the step
     /// fails with `NewtonFailed`.
     pub min_substep_s: f64,
-    /// Newton convergence: infinity norm of the dynamic residual (N, N·mm on rotations), default 1e-7.
+    /// Newton convergence: infinity norm of the dynamic residual (N, N·mm on rotations), default
+    /// 1e-7 (plus 1e-13 of the loads and muscle forces, their round-off). Where the residual
+    /// cannot get there, the iteration ends when a correction from a freshly built matrix no
+    /// longer halves it (round-off, detected rather than estimated).
     pub newton_tolerance_n: f64,
     /// Newton convergence, second criterion: a Newton correction with infinity norm below this
     /// (mm, rad), computed from a residual within 100 × `newton_tolerance_n`, ends the iteration

@@ -177,14 +177,8 @@ fn mass_proportional_damping_decays_the_lowest_mode_at_half_alpha() {
 
 #[test]
 fn undamped_small_vibration_keeps_its_energy_over_1000_periods() {
-    // The first defaults' masses (50 kg, the 35 mm block's radius of gyration), where the bound
-    // below was analysed. With the trunk-slice defaults (1.8 kg, r = 75 mm) the same run drifts by
-    // 3.0e-3 (measured): the lowest period is shorter, so h is, and the round-off floor of the
-    // accepted Newton residual (∝ largest lumped mass / βh², see below) is larger.
     let params = PlantParams {
         loads_n: [0.0; 5],
-        vertebra_mass_t: 0.05,
-        vertebra_radius_of_gyration_mm: 35.0 / 6f64.sqrt(),
         rayleigh_alpha_per_s: 0.0,
         rayleigh_beta_s: 0.0,
         rho_infinity: 1.0,
@@ -222,14 +216,14 @@ fn undamped_small_vibration_keeps_its_energy_over_1000_periods() {
         worst = worst.max((energy(&state) - e0).abs() / e0);
     }
     eprintln!("period {period} s, worst relative energy error over 1000 periods {worst:e}");
-    // Required: 1e-4 relative over 1000 periods with ρ∞ = 1. Achieved 4.5e-6 here, but the
-    // figure is not a smooth function of the model: with EI (and I) 1 % lower it is 5.0e-4, 0.2 %
-    // higher 6.3e-4, 1 % higher 1.4e-5, and it does not change with the amplitude (0.005 mm:
-    // 8.2e-6) nor with newton_tolerance_n (1e-300: the same). The likely cause is the work of
-    // the residual the Newton iteration accepts: its round-off floor, 1e-14 · largest lumped
-    // mass / βh² ≈ 4e-7 N (the largest mass is a rotary inertia, 10 t·mm²), is far above
-    // newton_tolerance_n. A bound a few times 4.5e-6 would hold at these parameters only, so
-    // the test keeps the requirement.
+    // Required: 1e-4 relative over 1000 periods with ρ∞ = 1; achieved 2.6e-6 with the default
+    // masses, and of that order wherever measured: 2.1e-6 and 1.2e-10 with EI (and I) 1 % lower
+    // and higher, 3.5e-6 with the first defaults' 50 kg and 35/√6 mm, 4.7e-6 with
+    // newton_tolerance_n = 1e-7, 5.1e-6 with 1e-300. The drift is the work of the residual the
+    // Newton iteration accepts: this vibration's forces are ~1e-5 N, and when the iteration added
+    // a round-off bound sized for the largest mass (a rotary inertia, 10 t·mm²) and 1 mm to every
+    // dof's tolerance (4e-7 N here) the drift was 3.0e-3 at these masses and jumped between
+    // 2.4e-7 and 4.3e-4 with EI ±1 %; solved to round-off it is the figures above.
     assert!(worst < 1e-4, "energy drift {worst:e}");
 }
 
@@ -277,21 +271,17 @@ fn uncontrolled_cases_fail_with_the_typed_instability_error_within_2_s() {
 #[test]
 fn a_small_load_settles_at_the_static_equilibrium() {
     // 20 N at L1 (below the ~130 N buckling load): the column must come to rest at the static
-    // solution. 10 ms calls exercise the sub-stepping (10 sub-steps of 1 ms each). 1 kg vertebrae
-    // (the former default): the slowest mode is overdamped and decays at about k / (α m), so with the
-    // 50 kg default (measured: 0.55 mm left after 8 s) it would need minutes of simulated time.
+    // solution. 10 ms calls exercise the sub-stepping (10 sub-steps of 1 ms each). The default
+    // masses: the slowest mode is overdamped and decays at about k / (α m), here ~1.1 /s, so the
+    // run lasts 20 s (with the first defaults' 50 kg, 0.55 mm was left after 8 s).
     let params = PlantParams {
         loads_n: [20.0, 0.0, 0.0, 0.0, 0.0],
-        vertebra_mass_t: 1e-3,
-        // The 35 mm block's radius of gyration, with which the decay below was measured (with the
-        // trunk slice's 75 mm the rotary inertia is 28 times larger and 2.5e-9 mm is left at 8 s).
-        vertebra_radius_of_gyration_mm: 35.0 / 6f64.sqrt(),
         ..PlantParams::default()
     };
     let plant = Plant::new(params).unwrap();
     let mut state = plant.initial_state();
     let inputs = PlantInputs::default();
-    for _ in 0..800 {
+    for _ in 0..2000 {
         let r = plant.advance(&mut state, &inputs, 1e-2).unwrap();
         assert_eq!(r.substeps, 10);
     }
@@ -310,11 +300,12 @@ fn a_small_load_settles_at_the_static_equilibrium() {
         .zip(&state.displacement)
         .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
     let vmax = state.velocity.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    eprintln!("after 8 s: |u - u_static| = {diff:e} mm, max |v| = {vmax:e}");
-    // Damped decay of the transient: ~2 mm of deflection down to 1.2e-10 mm after 8 s, with a
-    // largest velocity of 2.0e-7 mm/s left (5e-7 mm with 200/s damping). The bounds are about
-    // four times what remains of the transient: a wrong static load, stiffness or a damping
-    // that does not decay leaves far more.
+    eprintln!("after 20 s: |u - u_static| = {diff:e} mm, max |v| = {vmax:e}");
+    // Damped decay of the transient: ~2 mm of deflection down to 9.8e-7 mm after 8 s, 1.3e-10 mm
+    // after 16 s and 2.0e-10 mm after 20 s (2.3e-10 mm after 24 s: what is left is the Newton
+    // tolerance's, no longer the transient), with a largest velocity of 8.1e-8 mm/s at 20 s. The
+    // bounds are 2.5 and 12 times that: a wrong static load, stiffness or a damping that does not
+    // decay leaves far more (the 8 s state is 2000 times the bound).
     assert!(diff < 5e-10, "not at the static solution: {diff}");
     assert!(vmax < 1e-6, "not at rest: {vmax}");
 }
@@ -344,11 +335,11 @@ fn one_long_call_equals_many_short_calls() {
         "one call vs 50 calls: largest difference {diff:e} mm (or rad), largest |u| {scale:e}"
     );
     // Same sub-steps; only the Newton iterates can differ (the modified-Newton matrix is
-    // refreshed at other iterates). Achieved 1.9e-12 mm on displacements up to 0.72 mm with the
-    // trunk-slice defaults (1.1e-14 on 0.22 mm with the first defaults' 50 kg, which move less in
-    // the 50 ms); 1e-11 leaves room for a different iteration count, is far below the Newton
+    // refreshed at other iterates). Achieved 7.4e-13 mm on displacements up to 0.72 mm with the
+    // default masses (1.1e-14 on 0.22 mm with the first defaults' 50 kg, which move less in the
+    // 50 ms); 3e-12 leaves room for a different iteration count, is far below the Newton
     // increment tolerance (1e-8 mm) and catches any change of the sub-stepping.
-    assert!(diff < 1e-11, "difference {diff}");
+    assert!(diff < 3e-12, "difference {diff}");
     assert!((a.time_s - 0.05).abs() < 1e-15 && (b.time_s - 0.05).abs() < 1e-12);
 }
 
