@@ -13,6 +13,7 @@ vertebrae (`--set plant.mass.vertebra=0.0001`) in case 1, which the loop cannot 
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
 
@@ -101,5 +102,10 @@ def test_reproduce_fmpy_stops_where_spine_cosim_stops(tmp_path):
     failure = summary["missing"][0]["failure"]
     rust, stderr = rust_run(binary, 1, LIGHT_VERTEBRAE)
     assert rust is None, f"spine-cosim completed case 1; fmpy's run stopped: {failure}"
-    assert f"t = {failure['time_s']} s" in stderr and "fmi2Discard" in failure["message"], (failure, stderr)
+    # The same communication point: spine-cosim prints it as step count × step, fmpy's master as a
+    # running sum (0.30760000000000004), so they agree to far below the 0.1 ms step, not to the digit.
+    stopped = re.search(r"stopped the run at t = ([0-9.e+-]+) s", stderr)
+    assert stopped is not None, stderr
+    assert abs(float(stopped.group(1)) - failure["time_s"]) < 1e-9, (failure, stderr)
+    assert "fmi2Discard" in failure["message"], failure
     assert (out / "case-1.incomplete.csv").is_file() and not (out / "case-1.csv").exists()
