@@ -152,7 +152,7 @@ pub struct PlantParams {
     /// decides how fine an exchange the neuro-fuzzy loop needs in case 1, where L2-L5 carry no
     /// load (measured with `spine-cosim envelope`: at 1.8 kg the loop converges in every case and
     /// both orders up to a 0.31 ms exchange, case 1 in the Jacobi order being the binding one; at
-    /// 1 kg 0.1-0.2 ms, at 0.1 kg below 0.02 ms). The first defaults (50 kg, a numerical device
+    /// 1 kg 0.1-0.2 ms, at 0.1 kg 0.02-0.05 ms). The first defaults (50 kg, a numerical device
     /// that let the loop hold at 1 ms) are this parameter set to 0.05 with
     /// `vertebra_radius_of_gyration_mm` = 35/√6 mm.
     pub vertebra_mass_t: f64,

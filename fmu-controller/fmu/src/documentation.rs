@@ -55,8 +55,8 @@ max |e| at most 0.0027 mm at 20 s, no co-activation (the weaker muscle of a leve
 muscle force within 0.57 N of the plant's static inverse. The network's dependence on the error rate acts as
 a velocity feedback; applied over one communication step it is an explicit damping term, stable only while
 the step is short against the mass that moves with a level: with the trunk-slice masses the loop converges
-up to a 0.31 ms step (case 1, Jacobi order; 0.78 ms plant first), with 1 kg up to 0.1-0.2 ms, with 0.1 kg not
-at 0.02 ms (<code>spine-cosim envelope</code>). The defaults (&eta; = 1 /s, n = 2, &sigma; = 0.2) were chosen by
+up to a 0.31 ms step (case 1, Jacobi order; 0.83 ms plant first), with 1 kg up to 0.1-0.2 ms, with 0.1 kg up to
+0.02-0.05 ms (<code>spine-cosim envelope</code>). The defaults (&eta; = 1 /s, n = 2, &sigma; = 0.2) were chosen by
 <code>fmu-controller/examples/search_defaults.rs</code> on the first plant defaults (50 kg vertebrae, 1 ms).
 Why n = 2: at the target all four rules fire (centres &plusmn;1), so weights learned during the transient are
 unlearned there; with n = 5 (a centre rule) the outer rules keep them and a level stays co-activated (with
