@@ -57,7 +57,9 @@ impl Model for TransportDelay {
                 start_time: 0.0,
                 stop_time: 20.0,
                 tolerance: None,
-                step_size: Some(1e-3),
+                // The spine system's default exchange step (fmu_plant::DEFAULT_EXCHANGE_STEP_S);
+                // harness/tests/default_step.rs keeps the two equal.
+                step_size: Some(1e-4),
             },
             can_handle_variable_communication_step_size: true,
             max_communication_step_size_s: MAX_COMMUNICATION_STEP_S,

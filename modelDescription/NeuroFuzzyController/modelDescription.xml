@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NeuroFuzzyController" guid="{381b8938-4dc6-5479-beff-7a8fe9bc1596}" description="Ten SISO fuzzy neuro-controllers with emotional-learning critics (Sharifzadeh-Kermani et al. 2020, Eqs. 5-10), one per trunk muscle, driving the lumbar spine&apos;s lateral posture to its targets" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NeuroFuzzyController" guid="{fa326d8f-d0fb-5aa9-8ae8-d7e16abf0a0f}" description="Ten SISO fuzzy neuro-controllers with emotional-learning critics (Sharifzadeh-Kermani et al. 2020, Eqs. 5-10), one per trunk muscle, driving the lumbar spine&apos;s lateral posture to its targets" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="NeuroFuzzyController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -120,290 +120,330 @@
       <Real unit="1" min="0.01" max="10.0" start="0.2"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="node.L1.z" valueReference="20" description="lateral coordinate Z of node L1 (+ = right), from the plant" causality="input" variability="continuous">
-      <Real unit="mm" start="10.0"/>
+    <ScalarVariable name="controller.L1_left.initial_activation" valueReference="20" description="pre-activation: the activation the muscle starts at (every rule weight starts there; the firing strengths sum to 1); fixed, default 0 (the paper: zero initial activation) [0, 1] 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="node.L2.z" valueReference="21" description="lateral coordinate Z of node L2 (+ = right), from the plant" causality="input" variability="continuous">
-      <Real unit="mm" start="6.2"/>
+    <ScalarVariable name="controller.L1_right.initial_activation" valueReference="21" description="pre-activation: the activation the muscle starts at (every rule weight starts there; the firing strengths sum to 1); fixed, default 0 (the paper: zero initial activation) [0, 1] 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="node.L3.z" valueReference="22" description="lateral coordinate Z of node L3 (+ = right), from the plant" causality="input" variability="continuous">
-      <Real unit="mm" start="3.0"/>
+    <ScalarVariable name="controller.L2_left.initial_activation" valueReference="22" description="pre-activation: the activation the muscle starts at (every rule weight starts there; the firing strengths sum to 1); fixed, default 0 (the paper: zero initial activation) [0, 1] 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="node.L4.z" valueReference="23" description="lateral coordinate Z of node L4 (+ = right), from the plant" causality="input" variability="continuous">
-      <Real unit="mm" start="1.7"/>
+    <ScalarVariable name="controller.L2_right.initial_activation" valueReference="23" description="pre-activation: the activation the muscle starts at (every rule weight starts there; the firing strengths sum to 1); fixed, default 0 (the paper: zero initial activation) [0, 1] 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="node.L5.z" valueReference="24" description="lateral coordinate Z of node L5 (+ = right), from the plant" causality="input" variability="continuous">
-      <Real unit="mm" start="0.4"/>
+    <ScalarVariable name="controller.L3_left.initial_activation" valueReference="24" description="pre-activation: the activation the muscle starts at (every rule weight starts there; the firing strengths sum to 1); fixed, default 0 (the paper: zero initial activation) [0, 1] 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="node.L1.z_dot" valueReference="25" description="lateral velocity dZ/dt of node L1, from the plant" causality="input" variability="continuous">
-      <Real unit="mm/s" start="0.0"/>
+    <ScalarVariable name="controller.L3_right.initial_activation" valueReference="25" description="pre-activation: the activation the muscle starts at (every rule weight starts there; the firing strengths sum to 1); fixed, default 0 (the paper: zero initial activation) [0, 1] 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="node.L2.z_dot" valueReference="26" description="lateral velocity dZ/dt of node L2, from the plant" causality="input" variability="continuous">
-      <Real unit="mm/s" start="0.0"/>
+    <ScalarVariable name="controller.L4_left.initial_activation" valueReference="26" description="pre-activation: the activation the muscle starts at (every rule weight starts there; the firing strengths sum to 1); fixed, default 0 (the paper: zero initial activation) [0, 1] 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="node.L3.z_dot" valueReference="27" description="lateral velocity dZ/dt of node L3, from the plant" causality="input" variability="continuous">
-      <Real unit="mm/s" start="0.0"/>
+    <ScalarVariable name="controller.L4_right.initial_activation" valueReference="27" description="pre-activation: the activation the muscle starts at (every rule weight starts there; the firing strengths sum to 1); fixed, default 0 (the paper: zero initial activation) [0, 1] 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="node.L4.z_dot" valueReference="28" description="lateral velocity dZ/dt of node L4, from the plant" causality="input" variability="continuous">
-      <Real unit="mm/s" start="0.0"/>
+    <ScalarVariable name="controller.L5_left.initial_activation" valueReference="28" description="pre-activation: the activation the muscle starts at (every rule weight starts there; the firing strengths sum to 1); fixed, default 0 (the paper: zero initial activation) [0, 1] 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="node.L5.z_dot" valueReference="29" description="lateral velocity dZ/dt of node L5, from the plant" causality="input" variability="continuous">
-      <Real unit="mm/s" start="0.0"/>
+    <ScalarVariable name="controller.L5_right.initial_activation" valueReference="29" description="pre-activation: the activation the muscle starts at (every rule weight starts there; the firing strengths sum to 1); fixed, default 0 (the paper: zero initial activation) [0, 1] 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="muscle.L1_left.activation" valueReference="30" description="activation of muscle L1_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="node.L1.z" valueReference="30" description="lateral coordinate Z of node L1 (+ = right), from the plant" causality="input" variability="continuous">
+      <Real unit="mm" start="10.0"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="muscle.L1_right.activation" valueReference="31" description="activation of muscle L1_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="node.L2.z" valueReference="31" description="lateral coordinate Z of node L2 (+ = right), from the plant" causality="input" variability="continuous">
+      <Real unit="mm" start="6.2"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="muscle.L2_left.activation" valueReference="32" description="activation of muscle L2_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="node.L3.z" valueReference="32" description="lateral coordinate Z of node L3 (+ = right), from the plant" causality="input" variability="continuous">
+      <Real unit="mm" start="3.0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="muscle.L2_right.activation" valueReference="33" description="activation of muscle L2_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="node.L4.z" valueReference="33" description="lateral coordinate Z of node L4 (+ = right), from the plant" causality="input" variability="continuous">
+      <Real unit="mm" start="1.7"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="muscle.L3_left.activation" valueReference="34" description="activation of muscle L3_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="node.L5.z" valueReference="34" description="lateral coordinate Z of node L5 (+ = right), from the plant" causality="input" variability="continuous">
+      <Real unit="mm" start="0.4"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="muscle.L3_right.activation" valueReference="35" description="activation of muscle L3_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="node.L1.z_dot" valueReference="35" description="lateral velocity dZ/dt of node L1, from the plant" causality="input" variability="continuous">
+      <Real unit="mm/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="muscle.L4_left.activation" valueReference="36" description="activation of muscle L4_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="node.L2.z_dot" valueReference="36" description="lateral velocity dZ/dt of node L2, from the plant" causality="input" variability="continuous">
+      <Real unit="mm/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="muscle.L4_right.activation" valueReference="37" description="activation of muscle L4_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="node.L3.z_dot" valueReference="37" description="lateral velocity dZ/dt of node L3, from the plant" causality="input" variability="continuous">
+      <Real unit="mm/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="muscle.L5_left.activation" valueReference="38" description="activation of muscle L5_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="node.L4.z_dot" valueReference="38" description="lateral velocity dZ/dt of node L4, from the plant" causality="input" variability="continuous">
+      <Real unit="mm/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="muscle.L5_right.activation" valueReference="39" description="activation of muscle L5_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="node.L5.z_dot" valueReference="39" description="lateral velocity dZ/dt of node L5, from the plant" causality="input" variability="continuous">
+      <Real unit="mm/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="controller.L1_left.r_e" valueReference="40" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L1_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm"/>
+    <ScalarVariable name="muscle.L1_left.activation" valueReference="40" description="activation of muscle L1_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="controller.L1_left.error_integral" valueReference="41" description="error integral int(e) dt of muscle L1_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm.s"/>
+    <ScalarVariable name="muscle.L1_right.activation" valueReference="41" description="activation of muscle L1_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="controller.L1_left.cost" valueReference="42" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L1_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L2_left.activation" valueReference="42" description="activation of muscle L2_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="controller.L1_right.r_e" valueReference="43" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L1_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm"/>
+    <ScalarVariable name="muscle.L2_right.activation" valueReference="43" description="activation of muscle L2_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="controller.L1_right.error_integral" valueReference="44" description="error integral int(e) dt of muscle L1_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm.s"/>
+    <ScalarVariable name="muscle.L3_left.activation" valueReference="44" description="activation of muscle L3_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="controller.L1_right.cost" valueReference="45" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L1_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L3_right.activation" valueReference="45" description="activation of muscle L3_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="controller.L2_left.r_e" valueReference="46" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L2_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm"/>
+    <ScalarVariable name="muscle.L4_left.activation" valueReference="46" description="activation of muscle L4_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="controller.L2_left.error_integral" valueReference="47" description="error integral int(e) dt of muscle L2_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm.s"/>
+    <ScalarVariable name="muscle.L4_right.activation" valueReference="47" description="activation of muscle L4_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="controller.L2_left.cost" valueReference="48" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L2_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="muscle.L5_left.activation" valueReference="48" description="activation of muscle L5_left in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="controller.L2_right.r_e" valueReference="49" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L2_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm"/>
+    <ScalarVariable name="muscle.L5_right.activation" valueReference="49" description="activation of muscle L5_right in [0, 1], to the plant" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="controller.L2_right.error_integral" valueReference="50" description="error integral int(e) dt of muscle L2_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm.s"/>
+    <ScalarVariable name="controller.L1_left.r_e" valueReference="50" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L1_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="controller.L2_right.cost" valueReference="51" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L2_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="controller.L1_left.error_integral" valueReference="51" description="error integral int(e) dt of muscle L1_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="controller.L3_left.r_e" valueReference="52" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L3_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm"/>
+    <ScalarVariable name="controller.L1_left.cost" valueReference="52" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L1_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="controller.L3_left.error_integral" valueReference="53" description="error integral int(e) dt of muscle L3_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm.s"/>
+    <ScalarVariable name="controller.L1_right.r_e" valueReference="53" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L1_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="controller.L3_left.cost" valueReference="54" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L3_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="controller.L1_right.error_integral" valueReference="54" description="error integral int(e) dt of muscle L1_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="controller.L3_right.r_e" valueReference="55" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L3_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm"/>
+    <ScalarVariable name="controller.L1_right.cost" valueReference="55" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L1_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="controller.L3_right.error_integral" valueReference="56" description="error integral int(e) dt of muscle L3_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm.s"/>
+    <ScalarVariable name="controller.L2_left.r_e" valueReference="56" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L2_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="controller.L3_right.cost" valueReference="57" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L3_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="controller.L2_left.error_integral" valueReference="57" description="error integral int(e) dt of muscle L2_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="controller.L4_left.r_e" valueReference="58" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L4_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm"/>
+    <ScalarVariable name="controller.L2_left.cost" valueReference="58" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L2_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="controller.L4_left.error_integral" valueReference="59" description="error integral int(e) dt of muscle L4_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm.s"/>
+    <ScalarVariable name="controller.L2_right.r_e" valueReference="59" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L2_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="controller.L4_left.cost" valueReference="60" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L4_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="controller.L2_right.error_integral" valueReference="60" description="error integral int(e) dt of muscle L2_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="controller.L4_right.r_e" valueReference="61" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L4_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm"/>
+    <ScalarVariable name="controller.L2_right.cost" valueReference="61" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L2_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="controller.L4_right.error_integral" valueReference="62" description="error integral int(e) dt of muscle L4_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm.s"/>
+    <ScalarVariable name="controller.L3_left.r_e" valueReference="62" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L3_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="controller.L4_right.cost" valueReference="63" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L4_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="controller.L3_left.error_integral" valueReference="63" description="error integral int(e) dt of muscle L3_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="controller.L5_left.r_e" valueReference="64" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L5_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm"/>
-    </ScalarVariable>
-    <!-- index 66 -->
-    <ScalarVariable name="controller.L5_left.error_integral" valueReference="65" description="error integral int(e) dt of muscle L5_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
-      <Real unit="mm.s"/>
-    </ScalarVariable>
-    <!-- index 67 -->
-    <ScalarVariable name="controller.L5_left.cost" valueReference="66" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L5_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="controller.L3_left.cost" valueReference="64" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L3_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 68 -->
-    <ScalarVariable name="controller.L5_right.r_e" valueReference="67" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L5_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+    <!-- index 66 -->
+    <ScalarVariable name="controller.L3_right.r_e" valueReference="65" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L3_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm"/>
     </ScalarVariable>
-    <!-- index 69 -->
-    <ScalarVariable name="controller.L5_right.error_integral" valueReference="68" description="error integral int(e) dt of muscle L5_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+    <!-- index 67 -->
+    <ScalarVariable name="controller.L3_right.error_integral" valueReference="66" description="error integral int(e) dt of muscle L3_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
       <Real unit="mm.s"/>
     </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="controller.L3_right.cost" valueReference="67" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L3_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="controller.L4_left.r_e" valueReference="68" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L4_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
+    </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="controller.L5_right.cost" valueReference="69" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L5_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="controller.L4_left.error_integral" valueReference="69" description="error integral int(e) dt of muscle L4_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="controller.L4_left.cost" valueReference="70" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L4_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="controller.L4_right.r_e" valueReference="71" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L4_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="controller.L4_right.error_integral" valueReference="72" description="error integral int(e) dt of muscle L4_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="controller.L4_right.cost" valueReference="73" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L4_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="controller.L5_left.r_e" valueReference="74" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L5_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="controller.L5_left.error_integral" valueReference="75" description="error integral int(e) dt of muscle L5_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="controller.L5_left.cost" valueReference="76" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L5_left&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="controller.L5_right.r_e" valueReference="77" description="critic r_e = h1 e + h2 de/dt + h3 int(e) of muscle L5_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="controller.L5_right.error_integral" valueReference="78" description="error integral int(e) dt of muscle L5_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
+      <Real unit="mm.s"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="controller.L5_right.cost" valueReference="79" description="cost E = k_e r_e^2 / 2 + k_alpha alpha^2 / 2 (Eq. 5) of muscle L5_right&apos;s controller" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="31" dependencies="21 26" dependenciesKind="dependent dependent"/>
-      <Unknown index="32" dependencies="21 26" dependenciesKind="dependent dependent"/>
-      <Unknown index="33" dependencies="22 27" dependenciesKind="dependent dependent"/>
-      <Unknown index="34" dependencies="22 27" dependenciesKind="dependent dependent"/>
-      <Unknown index="35" dependencies="23 28" dependenciesKind="dependent dependent"/>
-      <Unknown index="36" dependencies="23 28" dependenciesKind="dependent dependent"/>
-      <Unknown index="37" dependencies="24 29" dependenciesKind="dependent dependent"/>
-      <Unknown index="38" dependencies="24 29" dependenciesKind="dependent dependent"/>
-      <Unknown index="39" dependencies="25 30" dependenciesKind="dependent dependent"/>
-      <Unknown index="40" dependencies="25 30" dependenciesKind="dependent dependent"/>
-      <Unknown index="41" dependencies="21 26" dependenciesKind="dependent dependent"/>
-      <Unknown index="42" dependencies="" dependenciesKind=""/>
-      <Unknown index="43" dependencies="21 26" dependenciesKind="dependent dependent"/>
-      <Unknown index="44" dependencies="21 26" dependenciesKind="dependent dependent"/>
-      <Unknown index="45" dependencies="" dependenciesKind=""/>
-      <Unknown index="46" dependencies="21 26" dependenciesKind="dependent dependent"/>
-      <Unknown index="47" dependencies="22 27" dependenciesKind="dependent dependent"/>
-      <Unknown index="48" dependencies="" dependenciesKind=""/>
-      <Unknown index="49" dependencies="22 27" dependenciesKind="dependent dependent"/>
-      <Unknown index="50" dependencies="22 27" dependenciesKind="dependent dependent"/>
-      <Unknown index="51" dependencies="" dependenciesKind=""/>
-      <Unknown index="52" dependencies="22 27" dependenciesKind="dependent dependent"/>
-      <Unknown index="53" dependencies="23 28" dependenciesKind="dependent dependent"/>
-      <Unknown index="54" dependencies="" dependenciesKind=""/>
-      <Unknown index="55" dependencies="23 28" dependenciesKind="dependent dependent"/>
-      <Unknown index="56" dependencies="23 28" dependenciesKind="dependent dependent"/>
-      <Unknown index="57" dependencies="" dependenciesKind=""/>
-      <Unknown index="58" dependencies="23 28" dependenciesKind="dependent dependent"/>
-      <Unknown index="59" dependencies="24 29" dependenciesKind="dependent dependent"/>
-      <Unknown index="60" dependencies="" dependenciesKind=""/>
-      <Unknown index="61" dependencies="24 29" dependenciesKind="dependent dependent"/>
-      <Unknown index="62" dependencies="24 29" dependenciesKind="dependent dependent"/>
-      <Unknown index="63" dependencies="" dependenciesKind=""/>
-      <Unknown index="64" dependencies="24 29" dependenciesKind="dependent dependent"/>
-      <Unknown index="65" dependencies="25 30" dependenciesKind="dependent dependent"/>
-      <Unknown index="66" dependencies="" dependenciesKind=""/>
-      <Unknown index="67" dependencies="25 30" dependenciesKind="dependent dependent"/>
-      <Unknown index="68" dependencies="25 30" dependenciesKind="dependent dependent"/>
-      <Unknown index="69" dependencies="" dependenciesKind=""/>
-      <Unknown index="70" dependencies="25 30" dependenciesKind="dependent dependent"/>
+      <Unknown index="41" dependencies="31 36" dependenciesKind="dependent dependent"/>
+      <Unknown index="42" dependencies="31 36" dependenciesKind="dependent dependent"/>
+      <Unknown index="43" dependencies="32 37" dependenciesKind="dependent dependent"/>
+      <Unknown index="44" dependencies="32 37" dependenciesKind="dependent dependent"/>
+      <Unknown index="45" dependencies="33 38" dependenciesKind="dependent dependent"/>
+      <Unknown index="46" dependencies="33 38" dependenciesKind="dependent dependent"/>
+      <Unknown index="47" dependencies="34 39" dependenciesKind="dependent dependent"/>
+      <Unknown index="48" dependencies="34 39" dependenciesKind="dependent dependent"/>
+      <Unknown index="49" dependencies="35 40" dependenciesKind="dependent dependent"/>
+      <Unknown index="50" dependencies="35 40" dependenciesKind="dependent dependent"/>
+      <Unknown index="51" dependencies="31 36" dependenciesKind="dependent dependent"/>
+      <Unknown index="52" dependencies="" dependenciesKind=""/>
+      <Unknown index="53" dependencies="31 36" dependenciesKind="dependent dependent"/>
+      <Unknown index="54" dependencies="31 36" dependenciesKind="dependent dependent"/>
+      <Unknown index="55" dependencies="" dependenciesKind=""/>
+      <Unknown index="56" dependencies="31 36" dependenciesKind="dependent dependent"/>
+      <Unknown index="57" dependencies="32 37" dependenciesKind="dependent dependent"/>
+      <Unknown index="58" dependencies="" dependenciesKind=""/>
+      <Unknown index="59" dependencies="32 37" dependenciesKind="dependent dependent"/>
+      <Unknown index="60" dependencies="32 37" dependenciesKind="dependent dependent"/>
+      <Unknown index="61" dependencies="" dependenciesKind=""/>
+      <Unknown index="62" dependencies="32 37" dependenciesKind="dependent dependent"/>
+      <Unknown index="63" dependencies="33 38" dependenciesKind="dependent dependent"/>
+      <Unknown index="64" dependencies="" dependenciesKind=""/>
+      <Unknown index="65" dependencies="33 38" dependenciesKind="dependent dependent"/>
+      <Unknown index="66" dependencies="33 38" dependenciesKind="dependent dependent"/>
+      <Unknown index="67" dependencies="" dependenciesKind=""/>
+      <Unknown index="68" dependencies="33 38" dependenciesKind="dependent dependent"/>
+      <Unknown index="69" dependencies="34 39" dependenciesKind="dependent dependent"/>
+      <Unknown index="70" dependencies="" dependenciesKind=""/>
+      <Unknown index="71" dependencies="34 39" dependenciesKind="dependent dependent"/>
+      <Unknown index="72" dependencies="34 39" dependenciesKind="dependent dependent"/>
+      <Unknown index="73" dependencies="" dependenciesKind=""/>
+      <Unknown index="74" dependencies="34 39" dependenciesKind="dependent dependent"/>
+      <Unknown index="75" dependencies="35 40" dependenciesKind="dependent dependent"/>
+      <Unknown index="76" dependencies="" dependenciesKind=""/>
+      <Unknown index="77" dependencies="35 40" dependenciesKind="dependent dependent"/>
+      <Unknown index="78" dependencies="35 40" dependenciesKind="dependent dependent"/>
+      <Unknown index="79" dependencies="" dependenciesKind=""/>
+      <Unknown index="80" dependencies="35 40" dependenciesKind="dependent dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 23 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 23 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 24 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 24 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 25 30" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 25 30" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 27" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 23 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 23 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 23 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 23 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 24 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 24 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 24 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 24 29" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 25 30" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 25 30" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 25 30" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 25 30" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 36" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 36" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 32 37" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 32 37" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 33 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 33 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 34 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 34 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 36" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 36" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 36" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 36" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 32 37" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 32 37" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 32 37" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 32 37" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 33 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 33 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 33 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 33 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 34 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 34 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 34 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 34 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 35 40" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TransportDelay" guid="{964d3239-60f5-5803-97e3-ca0186812bd6}" description="Ten real signals delayed by a fixed time: y[k](t) = u[k](t - delay), the initial output held until one delay after the start" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TransportDelay" guid="{54bb0bd8-0a57-52b6-a650-bb936f613403}" description="Ten real signals delayed by a fixed time: y[k](t) = u[k](t - delay), the initial output held until one delay after the start" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TransportDelay" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -17,7 +17,7 @@
     <Category name="logStatusFatal" description="Messages that accompany fmi2Fatal"/>
     <Category name="logAll" description="All messages"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="20.0" stepSize="0.001"/>
+  <DefaultExperiment startTime="0.0" stopTime="20.0" stepSize="0.0001"/>
   <VendorAnnotations>
     <Tool name="fmi-export">
       <StepSizeLimits maxCommunicationStepSize="10.0"/>
