@@ -23,7 +23,7 @@ use std::path::PathBuf;
 
 const CO_SIMULATION: fmi2Type = 1;
 
-fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
+pub(crate) fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
     if let Some(s) = payload.downcast_ref::<&str>() {
         (*s).to_string()
     } else if let Some(s) = payload.downcast_ref::<String>() {
@@ -34,7 +34,7 @@ fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
 }
 
 /// The instance behind `c`, if `c` is a live instance of this FMU.
-unsafe fn instance_mut<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
+pub(crate) unsafe fn instance_mut<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
     let p = c as *mut Instance<M>;
     if p.is_null() || !p.is_aligned() {
         return None;
@@ -48,7 +48,7 @@ unsafe fn instance_mut<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Instanc
 /// The snapshot behind `s`, if `s` is a live FMU state that `instance` made. The address is looked up
 /// in the instance's registry before anything is read through it, so a foreign, freed or garbage
 /// pointer is an error, never a read.
-fn owned_snapshot<'a, M: Model>(
+pub(crate) fn owned_snapshot<'a, M: Model>(
     instance: &Instance<M>,
     s: fmi2FMUstate,
 ) -> Result<&'a mut Snapshot<M>, ModelError> {
@@ -68,7 +68,10 @@ fn owned_snapshot<'a, M: Model>(
 }
 
 /// A new FMU state owned by `instance`.
-fn register_state<M: Model>(instance: &mut Instance<M>, snapshot: Snapshot<M>) -> fmi2FMUstate {
+pub(crate) fn register_state<M: Model>(
+    instance: &mut Instance<M>,
+    snapshot: Snapshot<M>,
+) -> fmi2FMUstate {
     let state = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate;
     instance.fmu_states.insert(state as usize);
     state
@@ -76,7 +79,7 @@ fn register_state<M: Model>(instance: &mut Instance<M>, snapshot: Snapshot<M>) -
 
 /// The `fmi2FMUstate*` argument of get, free and deserialize. An importer that passes the state itself
 /// instead of a pointer to it gets an error naming the mistake, and nothing is read through it.
-fn state_slot<'a, M: Model>(
+pub(crate) fn state_slot<'a, M: Model>(
     instance: &Instance<M>,
     slot: *mut fmi2FMUstate,
 ) -> Result<&'a mut fmi2FMUstate, ModelError> {
@@ -119,7 +122,11 @@ unsafe fn guarded<M: Model>(
     outcome.unwrap_or(Status::Error).code()
 }
 
-unsafe fn input_slice<'a, T>(ptr: *const T, n: usize, name: &str) -> Result<&'a [T], ModelError> {
+pub(crate) unsafe fn input_slice<'a, T>(
+    ptr: *const T,
+    n: usize,
+    name: &str,
+) -> Result<&'a [T], ModelError> {
     if n == 0 {
         return Ok(&[]);
     }
@@ -135,7 +142,7 @@ unsafe fn input_slice<'a, T>(ptr: *const T, n: usize, name: &str) -> Result<&'a 
     Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
 }
 
-unsafe fn output_slice<'a, T>(
+pub(crate) unsafe fn output_slice<'a, T>(
     ptr: *mut T,
     n: usize,
     name: &str,
@@ -155,12 +162,12 @@ unsafe fn output_slice<'a, T>(
     Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
 }
 
-unsafe fn output_ref<'a, T>(ptr: *mut T, name: &str) -> Result<&'a mut T, ModelError> {
+pub(crate) unsafe fn output_ref<'a, T>(ptr: *mut T, name: &str) -> Result<&'a mut T, ModelError> {
     // SAFETY: forwarded.
     Ok(&mut unsafe { output_slice(ptr, 1, name) }?[0])
 }
 
-unsafe fn c_str<'a>(ptr: *const c_char, name: &str) -> Result<&'a str, ModelError> {
+pub(crate) unsafe fn c_str<'a>(ptr: *const c_char, name: &str) -> Result<&'a str, ModelError> {
     if ptr.is_null() {
         return Err(ModelError::error(format!("argument {name} is NULL")));
     }
@@ -598,7 +605,7 @@ pub unsafe fn set_string<M: Model>(
     }
 }
 
-fn foreign_state() -> ModelError {
+pub(crate) fn foreign_state() -> ModelError {
     ModelError::error("the FMUstate was not made by this FMU or was already freed")
 }
 

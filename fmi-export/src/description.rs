@@ -27,6 +27,7 @@ pub struct Described<M> {
     /// ascending (empty for every variable that is not an output).
     pub direct_inputs: Vec<Vec<u32>>,
     xml: String,
+    xml3: String,
     guid: String,
 }
 
@@ -46,11 +47,20 @@ impl<M: Model> Described<M> {
         );
         let xml = write_xml(&info, &variables, &direct_inputs, &defaults, &guid)
             .map_err(|e| e.to_string())?;
+        let xml3 = crate::fmi3::description::write_xml(
+            &info,
+            &variables,
+            &direct_inputs,
+            &defaults,
+            &guid,
+        )
+        .map_err(|e| e.to_string())?;
         Ok(Described {
             info,
             variables,
             direct_inputs,
             xml,
+            xml3,
             guid,
         })
     }
@@ -78,6 +88,11 @@ impl<M> Described<M> {
     /// The `modelDescription.xml` text.
     pub fn model_description_xml(&self) -> &str {
         &self.xml
+    }
+
+    /// The FMI 3.0 `modelDescription.xml` text (its instantiationToken is [`Described::guid`]).
+    pub fn model_description_xml3(&self) -> &str {
+        &self.xml3
     }
 
     /// The GUID: `{UUID v5}` of the modelDescription written with an empty guid.
@@ -179,7 +194,7 @@ fn resolve_direct_inputs<M>(variables: &[Variable<M>]) -> Result<Vec<Vec<u32>>, 
 }
 
 /// Format a Real attribute: shortest text that reads back as the same f64.
-fn real(x: f64) -> Result<String, io::Error> {
+pub(crate) fn real(x: f64) -> Result<String, io::Error> {
     if !x.is_finite() {
         return Err(io::Error::new(
             io::ErrorKind::InvalidData,
@@ -189,7 +204,7 @@ fn real(x: f64) -> Result<String, io::Error> {
     Ok(format!("{x:?}"))
 }
 
-fn units_used<M>(variables: &[Variable<M>]) -> Vec<Unit> {
+pub(crate) fn units_used<M>(variables: &[Variable<M>]) -> Vec<Unit> {
     let mut units: Vec<Unit> = Vec::new();
     for v in variables {
         if let Kind::Real { unit: Some(u), .. } = &v.kind
@@ -202,7 +217,7 @@ fn units_used<M>(variables: &[Variable<M>]) -> Vec<Unit> {
     units
 }
 
-fn start_value<M>(v: &Variable<M>, defaults: &M) -> Result<Option<String>, io::Error> {
+pub(crate) fn start_value<M>(v: &Variable<M>, defaults: &M) -> Result<Option<String>, io::Error> {
     if !v.has_start() {
         return Ok(None);
     }
@@ -218,7 +233,7 @@ fn start_value<M>(v: &Variable<M>, defaults: &M) -> Result<Option<String>, io::E
     }))
 }
 
-type XmlWriter = Writer<Vec<u8>>;
+pub(crate) type XmlWriter = Writer<Vec<u8>>;
 
 /// The `modelDescription.xml` text of the table, with `guid` as the GUID attribute.
 fn write_xml<M>(
@@ -292,7 +307,7 @@ fn co_simulation_element(info: &ModelInfo) -> BytesStart<'_> {
     cs
 }
 
-fn write_unit_definitions(w: &mut XmlWriter, units: &[Unit]) -> io::Result<()> {
+pub(crate) fn write_unit_definitions(w: &mut XmlWriter, units: &[Unit]) -> io::Result<()> {
     if units.is_empty() {
         return Ok(());
     }
@@ -334,7 +349,7 @@ fn base_unit_element(u: &Unit) -> io::Result<BytesStart<'static>> {
     Ok(base)
 }
 
-fn write_log_categories(w: &mut XmlWriter) -> io::Result<()> {
+pub(crate) fn write_log_categories(w: &mut XmlWriter) -> io::Result<()> {
     w.write_event(Event::Start(BytesStart::new("LogCategories")))?;
     let categories = Category::ALL
         .iter()
@@ -350,7 +365,7 @@ fn write_log_categories(w: &mut XmlWriter) -> io::Result<()> {
     Ok(())
 }
 
-fn default_experiment_element(info: &ModelInfo) -> io::Result<BytesStart<'static>> {
+pub(crate) fn default_experiment_element(info: &ModelInfo) -> io::Result<BytesStart<'static>> {
     let de = &info.default_experiment;
     let mut exp = BytesStart::new("DefaultExperiment");
     exp.push_attribute(("startTime", real(de.start_time)?.as_str()));
@@ -513,6 +528,12 @@ fn write_model_structure<M>(
 pub fn check_model_description_file<M: Model>(path: &std::path::Path) -> Result<(), String> {
     let described = Described::<M>::try_new()?;
     check_text_file(path, described.model_description_xml())
+}
+
+/// [`check_model_description_file`] for the FMI 3.0 modelDescription.
+pub fn check_model_description3_file<M: Model>(path: &std::path::Path) -> Result<(), String> {
+    let described = Described::<M>::try_new()?;
+    check_text_file(path, described.model_description_xml3())
 }
 
 fn check_text_file(path: &std::path::Path, code: &str) -> Result<(), String> {

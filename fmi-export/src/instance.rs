@@ -93,10 +93,16 @@ impl<M: Model> Instance<M> {
     /// Log a failure of `call`, move to the error/fatal state where the status demands it, and return
     /// the status.
     pub(crate) fn fail(&mut self, call: Call, failure: &ModelError) -> Status {
-        let message = if failure.message.starts_with("fmi2") {
+        self.fail_in(call.c_name(), failure)
+    }
+
+    /// [`Instance::fail`] for the C function `function` (of either FMI version).
+    pub(crate) fn fail_in(&mut self, function: &str, failure: &ModelError) -> Status {
+        let message = if failure.message.starts_with("fmi2") || failure.message.starts_with("fmi3")
+        {
             failure.message.clone()
         } else {
-            format!("{}: {}", call.c_name(), failure.message)
+            format!("{function}: {}", failure.message)
         };
         self.logger.log(failure.status, &message);
         match failure.status {

@@ -94,6 +94,7 @@ pub mod abi;
 pub mod adapter;
 pub mod description;
 pub mod documentation;
+pub mod fmi3;
 pub mod fmu_state;
 pub mod instance;
 pub mod lifecycle;
@@ -104,7 +105,7 @@ pub mod status;
 pub mod units;
 pub mod variables;
 
-pub use description::{Described, check_model_description_file};
+pub use description::{Described, check_model_description_file, check_model_description3_file};
 pub use model::{Context, DefaultExperiment, Experiment, Model, ModelError, ModelInfo};
 pub use state_reader::StateReader;
 pub use status::Status;

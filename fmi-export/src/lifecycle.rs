@@ -76,7 +76,7 @@ impl StateMask {
     pub const fn contains(self, state: Lifecycle) -> bool {
         self.0 & state.bit() != 0
     }
-    const fn of(states: &[Lifecycle]) -> StateMask {
+    pub(crate) const fn of(states: &[Lifecycle]) -> StateMask {
         let mut bits = 0;
         let mut i = 0;
         while i < states.len() {

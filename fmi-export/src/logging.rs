@@ -9,6 +9,7 @@
 //! error naming the known ones.
 
 use crate::abi::{fmi2CallbackLogger, fmi2ComponentEnvironment};
+use crate::fmi3::abi::fmi3LogMessageCallback;
 use crate::status::Status;
 use std::ffi::CString;
 
@@ -129,10 +130,19 @@ impl CategoryFilter {
     }
 }
 
+/// The importer's logging callback, of either FMI version.
+#[derive(Clone, Copy, Debug)]
+enum Callback {
+    /// FMI 2.0: variadic, printf-style, with the instance name.
+    Fmi2(fmi2CallbackLogger),
+    /// FMI 3.0: the message as it is, no instance name.
+    Fmi3(fmi3LogMessageCallback),
+}
+
 /// The importer's logger bound to one instance.
 #[derive(Clone, Debug)]
 pub struct Logger {
-    callback: fmi2CallbackLogger,
+    callback: Callback,
     environment: fmi2ComponentEnvironment,
     instance_name: CString,
     /// The category switches.
@@ -152,7 +162,22 @@ impl Logger {
         filter: CategoryFilter,
     ) -> Self {
         Logger {
-            callback,
+            callback: Callback::Fmi2(callback),
+            environment,
+            instance_name: c_string(instance_name),
+            filter,
+        }
+    }
+
+    /// A logger for an FMI 3.0 instance `instance_name` that calls `callback` (NULL = drop messages).
+    pub fn fmi3(
+        callback: fmi3LogMessageCallback,
+        environment: *mut std::ffi::c_void,
+        instance_name: &str,
+        filter: CategoryFilter,
+    ) -> Self {
+        Logger {
+            callback: Callback::Fmi3(callback),
             environment,
             instance_name: c_string(instance_name),
             filter,
@@ -184,22 +209,36 @@ impl Logger {
         if !self.filter.is_enabled(category) {
             return;
         }
-        let Some(callback) = self.callback else {
-            return;
-        };
         let category = c_string(category.name());
-        // The logger is printf-like: a '%' in the text must not be read as a conversion.
-        let text = c_string(&message.replace('%', "%%"));
-        // SAFETY: all strings are valid NUL-terminated strings that outlive the call; the importer
-        // promised a callable logger in fmi2Instantiate.
-        unsafe {
-            callback(
-                self.environment,
-                self.instance_name.as_ptr(),
-                status.code(),
-                category.as_ptr(),
-                text.as_ptr(),
-            );
+        match self.callback {
+            Callback::Fmi2(Some(callback)) => {
+                // The logger is printf-like: a '%' in the text must not be read as a conversion.
+                let text = c_string(&message.replace('%', "%%"));
+                // SAFETY: all strings are valid NUL-terminated strings that outlive the call; the
+                // importer promised a callable logger in fmi2Instantiate.
+                unsafe {
+                    callback(
+                        self.environment,
+                        self.instance_name.as_ptr(),
+                        status.code(),
+                        category.as_ptr(),
+                        text.as_ptr(),
+                    );
+                }
+            }
+            Callback::Fmi3(Some(callback)) => {
+                let text = c_string(message);
+                // SAFETY: as above, promised in fmi3InstantiateCoSimulation.
+                unsafe {
+                    callback(
+                        self.environment,
+                        status.code() as crate::fmi3::abi::fmi3Status,
+                        category.as_ptr(),
+                        text.as_ptr(),
+                    );
+                }
+            }
+            Callback::Fmi2(None) | Callback::Fmi3(None) => {}
         }
     }
 }

@@ -72,6 +72,20 @@ def fmu_path(model_id: str) -> Path:
     return path
 
 
+def fmu3_path(model_id: str) -> Path:
+    """The path of the FMI 3.0 archive `dist/fmi3/<model_id>.fmu`, or skip/fail as for `fmu_path`."""
+    manifest = load_manifest()
+    if manifest is None:
+        missing(f"{dist_dir() / 'manifest.json'} not found: run `cargo xtask dist`")
+    entry = next((e for e in manifest.get("fmi3", []) if e["id"] == model_id), None)
+    if entry is None:
+        missing(f"{model_id} has no FMI 3.0 archive in dist/manifest.json: run `cargo xtask dist`")
+    path = dist_dir() / entry["file"]
+    if not path.is_file():
+        missing(f"{path} not found although dist/manifest.json lists it: run `cargo xtask dist`")
+    return path
+
+
 def pytest_generate_tests(metafunc):
     """A test with a `model_id` argument runs once per FMU of the manifest."""
     if "model_id" in metafunc.fixturenames:

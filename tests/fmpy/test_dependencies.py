@@ -1,4 +1,5 @@
-"""The output dependencies each FMU declares in <ModelStructure> are the ones it has, found by probing.
+"""The output dependencies each FMU declares in <ModelStructure> are the ones it has, found by probing,
+for the FMI 2.0 and the FMI 3.0 archive of every FMU.
 
 After initialisation (and a short warm-up that makes every dependency observable, see `WARM_UP`),
 each input is changed alone, up and down, with no step in between, and every output is read again:
@@ -11,12 +12,19 @@ from __future__ import annotations
 
 import shutil
 
+import pytest
+
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi3 import FMU3Slave
+
+from conftest import fmu3_path
 
 LEVELS = ["L1", "L2", "L3", "L4", "L5"]
 TARGET_Z_MM = [10.0, 6.2, 3.0, 1.7, 0.4]
 STEP_S = 1e-3
+FMI3_IDS = {"SpinePlant", "NeuroFuzzyController", "PidController"}
+"""The FMUs with an FMI 3.0 archive (xtask/src/fmus.rs)."""
 
 
 def probe_deltas(name: str) -> list[float]:
@@ -31,6 +39,8 @@ def probe_deltas(name: str) -> list[float]:
         return [0.5, -0.5]
     if name.startswith("load."):
         return [50.0, -50.0]
+    if name.startswith("u["):
+        return [1.0, -1.0]
     if name.startswith("u["):
         return [0.5, -0.5]
     raise AssertionError(f"no probe step for input {name}: add one")
@@ -86,6 +96,8 @@ WARM_UP = {
     # At the start values every level sits on its target at rest with a zero integral: u = 0, so
     # the up and down probes each switch on one side.
     "PidController": lambda fmu, vrs, time_s: time_s,
+    # Its outputs are the inputs of one delay earlier: none reads an input of the same instant.
+    "TransportDelay": lambda fmu, vrs, time_s: time_s,
 }
 
 
@@ -115,9 +127,50 @@ def observed_dependencies(fmu, inputs, outputs, vrs) -> dict[str, set[str]]:
     return observed
 
 
-def test_declared_output_dependencies_are_the_probed_ones(model_id, packaged_fmu):
+class Fmi3AsFmi2:
+    """An FMI 3.0 slave with the FMI 2.0 calls this test makes."""
+
+    def __init__(self, fmu: FMU3Slave):
+        self.fmu = fmu
+
+    def getReal(self, vrs):
+        return self.fmu.getFloat64(vrs)
+
+    def setReal(self, vrs, values):
+        self.fmu.setFloat64(vrs, values)
+
+    def doStep(self, currentCommunicationPoint, communicationStepSize):
+        self.fmu.doStep(currentCommunicationPoint, communicationStepSize)
+
+
+def started(md, unzipped, version: int):
+    """An initialised instance with FMI 2.0 method names."""
+    args = dict(
+        guid=md.guid,
+        unzipDirectory=unzipped,
+        modelIdentifier=md.coSimulation.modelIdentifier,
+        instanceName="probe",
+    )
+    if version == 3:
+        fmu = FMU3Slave(**args)
+        fmu.instantiate()
+        fmu.enterInitializationMode(startTime=0.0)
+        fmu.exitInitializationMode()
+        return fmu, Fmi3AsFmi2(fmu)
+    fmu = FMU2Slave(**args)
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    return fmu, fmu
+
+
+@pytest.mark.parametrize("version", [2, 3])
+def test_declared_output_dependencies_are_the_probed_ones(model_id, packaged_fmu, version):
     assert model_id in WARM_UP, f"{model_id}: add its warm-up to WARM_UP"
-    path = packaged_fmu
+    if version == 3 and model_id not in FMI3_IDS:
+        pytest.skip(f"{model_id} has no FMI 3.0 build")
+    path = packaged_fmu if version == 2 else fmu3_path(model_id)
     md = read_model_description(str(path))
     vrs = {v.name: v.valueReference for v in md.modelVariables}
     inputs = [v.name for v in md.modelVariables if v.causality == "input"]
@@ -125,19 +178,10 @@ def test_declared_output_dependencies_are_the_probed_ones(model_id, packaged_fmu
     declared = declared_dependencies(md)
     assert set(declared) == set(outputs)
     unzipped = extract(str(path))
-    fmu = FMU2Slave(
-        guid=md.guid,
-        unzipDirectory=unzipped,
-        modelIdentifier=md.coSimulation.modelIdentifier,
-        instanceName="probe",
-    )
     try:
-        fmu.instantiate()
-        fmu.setupExperiment(startTime=0.0)
-        fmu.enterInitializationMode()
-        fmu.exitInitializationMode()
-        WARM_UP[model_id](fmu, vrs, 0.0)
-        observed = observed_dependencies(fmu, inputs, outputs, vrs)
+        fmu, calls = started(md, unzipped, version)
+        WARM_UP[model_id](calls, vrs, 0.0)
+        observed = observed_dependencies(calls, inputs, outputs, vrs)
         fmu.terminate()
         fmu.freeInstance()
     finally:

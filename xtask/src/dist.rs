@@ -1,4 +1,5 @@
-//! `cargo xtask dist`: build the release cdylibs and package `dist/<Id>.fmu` for every FMU.
+//! `cargo xtask dist`: build the release cdylibs and package `dist/<Id>.fmu` (FMI 2.0) and
+//! `dist/fmi3/<Id>.fmu` (FMI 3.0) for every FMU.
 
 use std::fs::File;
 use std::io::{BufWriter, Read, Write};
@@ -16,12 +17,53 @@ pub fn dist_dir() -> PathBuf {
     workspace::root().join("dist")
 }
 
-/// Builds and packages every FMU of the table and writes `dist/manifest.json`; returns the
-/// model identifiers packaged. An FMU whose model description or documentation is missing is an
+/// The FMI version of an archive: where its description comes from and how its files are laid out.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FmiVersion {
+    /// FMI 2.0: `binaries/linux64/`, `documentation/_main.html`.
+    V2,
+    /// FMI 3.0: `binaries/x86_64-linux/`, `documentation/index.html`.
+    V3,
+}
+
+impl FmiVersion {
+    /// The folder of the Linux x86-64 binary inside the archive.
+    pub fn binary_dir(self) -> &'static str {
+        match self {
+            FmiVersion::V2 => "binaries/linux64",
+            FmiVersion::V3 => "binaries/x86_64-linux",
+        }
+    }
+
+    /// The `fmiVersion` attribute of the description.
+    fn attribute(self) -> &'static str {
+        match self {
+            FmiVersion::V2 => "2.0",
+            FmiVersion::V3 => "3.0",
+        }
+    }
+
+    /// The documentation's entry page the standard names.
+    fn documentation_entry(self) -> &'static str {
+        match self {
+            FmiVersion::V2 => "documentation/_main.html",
+            FmiVersion::V3 => "documentation/index.html",
+        }
+    }
+}
+
+/// The FMI 3.0 archives' directory, `<repo>/dist/fmi3`.
+pub fn dist3_dir() -> PathBuf {
+    dist_dir().join("fmi3")
+}
+
+/// Builds and packages every FMU of the table, FMI 2.0 and 3.0, and writes `dist/manifest.json`;
+/// returns the model identifiers packaged. An FMU whose model description or documentation is missing is an
 /// error naming what is missing.
 pub fn run() -> Result<Vec<&'static str>> {
     let dist = dist_dir();
-    std::fs::create_dir_all(&dist).with_context(|| format!("creating {}", dist.display()))?;
+    std::fs::create_dir_all(dist3_dir())
+        .with_context(|| format!("creating {}", dist3_dir().display()))?;
     let lacking: Vec<String> = FMUS
         .iter()
         .filter_map(|fmu| {
@@ -37,6 +79,9 @@ pub fn run() -> Result<Vec<&'static str>> {
     build.args(["build", "--release"]);
     for fmu in FMUS {
         build.args(["--package", fmu.package]);
+        if let Some(fmi3) = fmu.fmi3 {
+            build.args(["--package", fmi3.package]);
+        }
     }
     process::run(&mut build)?;
     let release = workspace::target_dir()?.join("release");
@@ -50,8 +95,22 @@ pub fn run() -> Result<Vec<&'static str>> {
             fmu.package
         );
         let archive = dist.join(format!("{}.fmu", fmu.id));
-        package(fmu, &lib, &archive)?;
+        package(fmu, &lib, &archive, FmiVersion::V2)?;
         println!("xtask: wrote {}", workspace::display(&archive));
+        let Some(fmi3) = fmu.fmi3 else {
+            continue;
+        };
+        let lib3 = release.join(fmi3.lib_file);
+        ensure!(
+            lib3.is_file(),
+            "{} (FMI 3.0) was not built: expected {} after `cargo build --release --package {}`",
+            fmu.id,
+            lib3.display(),
+            fmi3.package
+        );
+        let archive3 = dist3_dir().join(format!("{}.fmu", fmu.id));
+        package(fmu, &lib3, &archive3, FmiVersion::V3)?;
+        println!("xtask: wrote {}", workspace::display(&archive3));
     }
     write_manifest(&dist)?;
     Ok(FMUS.iter().map(|fmu| fmu.id).collect())
@@ -68,10 +127,14 @@ pub struct Entry {
     pub executable: bool,
 }
 
-/// The entries of `<id>.fmu`: modelDescription.xml, the binary, and the documentation tree.
-pub fn entries(fmu: &FmuSpec, lib: &Path) -> Result<Vec<Entry>> {
-    let description = fmu.model_description();
-    check_model_description(fmu.id, &description)?;
+/// The entries of `<id>.fmu`: modelDescription.xml, the binary, and the documentation tree (for
+/// FMI 3.0 with `_main.html` also as the entry page `index.html`).
+pub fn entries(fmu: &FmuSpec, lib: &Path, version: FmiVersion) -> Result<Vec<Entry>> {
+    let description = match version {
+        FmiVersion::V2 => fmu.model_description(),
+        FmiVersion::V3 => fmu.model_description3(),
+    };
+    check_model_description(fmu.id, &description, version)?;
     let mut entries = vec![
         Entry {
             name: "modelDescription.xml".into(),
@@ -79,7 +142,7 @@ pub fn entries(fmu: &FmuSpec, lib: &Path) -> Result<Vec<Entry>> {
             executable: false,
         },
         Entry {
-            name: format!("binaries/linux64/{}.so", fmu.id),
+            name: format!("{}/{}.so", version.binary_dir(), fmu.id),
             source: lib.to_path_buf(),
             executable: true,
         },
@@ -93,6 +156,13 @@ pub fn entries(fmu: &FmuSpec, lib: &Path) -> Result<Vec<Entry>> {
         "{} has no _main.html",
         docs.display()
     );
+    if version == FmiVersion::V3 && !files.iter().any(|(name, _)| name == "index.html") {
+        entries.push(Entry {
+            name: version.documentation_entry().into(),
+            source: docs.join("_main.html"),
+            executable: false,
+        });
+    }
     for (name, source) in files {
         entries.push(Entry {
             name: format!("documentation/{name}"),
@@ -103,14 +173,15 @@ pub fn entries(fmu: &FmuSpec, lib: &Path) -> Result<Vec<Entry>> {
     Ok(entries)
 }
 
-/// The model description must be FMI 2.0 and name `id` as its co-simulation model identifier.
-fn check_model_description(id: &str, path: &Path) -> Result<()> {
+/// The model description must be of `version` and name `id` as its co-simulation model identifier.
+fn check_model_description(id: &str, path: &Path, version: FmiVersion) -> Result<()> {
     let text =
         std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
     ensure!(
-        text.contains("fmiVersion=\"2.0\""),
-        "{} does not declare fmiVersion=\"2.0\"",
-        path.display()
+        text.contains(&format!("fmiVersion=\"{}\"", version.attribute())),
+        "{} does not declare fmiVersion=\"{}\"",
+        path.display(),
+        version.attribute()
     );
     ensure!(
         text.contains(&format!("modelIdentifier=\"{id}\"")),
@@ -152,11 +223,11 @@ fn collect_files(base: &Path, dir: &Path, out: &mut Vec<(String, PathBuf)>) -> R
 
 /// Writes the archive of `fmu` to a temporary name beside `archive`, verifies it, and renames it
 /// into place.
-pub fn package(fmu: &FmuSpec, lib: &Path, archive: &Path) -> Result<()> {
-    let entries = entries(fmu, lib)?;
+pub fn package(fmu: &FmuSpec, lib: &Path, archive: &Path, version: FmiVersion) -> Result<()> {
+    let entries = entries(fmu, lib, version)?;
     let temporary = archive.with_extension("fmu.tmp");
     write_archive(&temporary, &entries)
-        .and_then(|()| verify_archive(&temporary, fmu.id, &entries))
+        .and_then(|()| verify_archive(&temporary, fmu.id, &entries, version))
         .inspect_err(|_| {
             std::fs::remove_file(&temporary).ok();
         })
@@ -197,9 +268,9 @@ pub fn write_archive(path: &Path, entries: &[Entry]) -> Result<()> {
 }
 
 /// Reads the archive back: the same names in the same order, each byte-identical to its source,
-/// and the FMI layout (modelDescription.xml at the root, binaries/linux64/<id>.so,
-/// documentation/_main.html).
-pub fn verify_archive(path: &Path, id: &str, entries: &[Entry]) -> Result<()> {
+/// and the FMI layout of `version` (modelDescription.xml at the root, the binary in
+/// [`FmiVersion::binary_dir`], the documentation's entry page).
+pub fn verify_archive(path: &Path, id: &str, entries: &[Entry], version: FmiVersion) -> Result<()> {
     let mut archive = ZipArchive::new(File::open(path)?)?;
     ensure!(
         archive.len() == entries.len(),
@@ -227,8 +298,8 @@ pub fn verify_archive(path: &Path, id: &str, entries: &[Entry]) -> Result<()> {
     }
     for required in [
         "modelDescription.xml".to_string(),
-        format!("binaries/linux64/{id}.so"),
-        "documentation/_main.html".to_string(),
+        format!("{}/{id}.so", version.binary_dir()),
+        version.documentation_entry().to_string(),
     ] {
         ensure!(
             archive.index_for_name(&required).is_some(),
@@ -240,7 +311,7 @@ pub fn verify_archive(path: &Path, id: &str, entries: &[Entry]) -> Result<()> {
 }
 
 /// Writes `dist/manifest.json`: every FMU of the table with its archive, package and crate
-/// directory (the Rust and Python tests read it).
+/// directory, under `fmus` (FMI 2.0) and `fmi3` (the Rust and Python tests read it).
 fn write_manifest(dist: &Path) -> Result<()> {
     let fmus: Vec<serde_json::Value> = FMUS
         .iter()
@@ -253,7 +324,20 @@ fn write_manifest(dist: &Path) -> Result<()> {
             })
         })
         .collect();
-    let text = serde_json::to_string_pretty(&serde_json::json!({ "fmus": fmus }))?;
+    let fmus3: Vec<serde_json::Value> = FMUS
+        .iter()
+        .filter_map(|fmu| {
+            fmu.fmi3.map(|fmi3| {
+                serde_json::json!({
+                    "id": fmu.id,
+                    "file": format!("fmi3/{}.fmu", fmu.id),
+                    "package": fmi3.package,
+                    "crate_dir": fmi3.crate_dir,
+                })
+            })
+        })
+        .collect();
+    let text = serde_json::to_string_pretty(&serde_json::json!({ "fmus": fmus, "fmi3": fmus3 }))?;
     let path = dist.join("manifest.json");
     let temporary = dist.join("manifest.json.tmp");
     std::fs::write(&temporary, text + "\n")
@@ -294,9 +378,9 @@ mod tests {
         ];
         let archive = dir.path().join("M.fmu");
         write_archive(&archive, &entries).unwrap();
-        verify_archive(&archive, "M", &entries).unwrap();
+        verify_archive(&archive, "M", &entries, FmiVersion::V2).unwrap();
         // A different identifier's binary is not there: verification must say so.
-        let error = verify_archive(&archive, "Other", &entries).unwrap_err();
+        let error = verify_archive(&archive, "Other", &entries, FmiVersion::V2).unwrap_err();
         assert!(
             error.to_string().contains("binaries/linux64/Other.so"),
             "{error}"
@@ -307,6 +391,36 @@ mod tests {
         assert_eq!(
             std::fs::read(&archive).unwrap(),
             std::fs::read(&again).unwrap()
+        );
+    }
+
+    #[test]
+    fn an_fmi3_archive_has_the_fmi3_layout() {
+        let dir = tempfile::tempdir().unwrap();
+        let entries = vec![
+            Entry {
+                name: "modelDescription.xml".into(),
+                source: file(dir.path(), "md.xml", b"<fmiModelDescription/>"),
+                executable: false,
+            },
+            Entry {
+                name: "binaries/x86_64-linux/M.so".into(),
+                source: file(dir.path(), "libm.so", &[0x7f, b'E', b'L', b'F']),
+                executable: true,
+            },
+            Entry {
+                name: "documentation/index.html".into(),
+                source: file(dir.path(), "docs/_main.html", b"<html></html>"),
+                executable: false,
+            },
+        ];
+        let archive = dir.path().join("M.fmu");
+        write_archive(&archive, &entries).unwrap();
+        verify_archive(&archive, "M", &entries, FmiVersion::V3).unwrap();
+        let error = verify_archive(&archive, "M", &entries, FmiVersion::V2).unwrap_err();
+        assert!(
+            error.to_string().contains("binaries/linux64/M.so"),
+            "{error}"
         );
     }
 
@@ -322,7 +436,7 @@ mod tests {
         let archive = dir.path().join("A.fmu");
         write_archive(&archive, &entries).unwrap();
         std::fs::write(&source, b"two").unwrap();
-        let error = verify_archive(&archive, "A", &entries).unwrap_err();
+        let error = verify_archive(&archive, "A", &entries, FmiVersion::V2).unwrap_err();
         assert!(error.to_string().contains("differs"), "{error}");
     }
 
@@ -357,8 +471,9 @@ mod tests {
             "modelDescription.xml",
             br#"<fmiModelDescription fmiVersion="2.0"><CoSimulation modelIdentifier="A"/></fmiModelDescription>"#,
         );
-        check_model_description("A", &path).unwrap();
-        let error = check_model_description("B", &path).unwrap_err();
+        check_model_description("A", &path, FmiVersion::V2).unwrap();
+        assert!(check_model_description("A", &path, FmiVersion::V3).is_err());
+        let error = check_model_description("B", &path, FmiVersion::V2).unwrap_err();
         assert!(
             error.to_string().contains("modelIdentifier=\"B\""),
             "{error}"
