@@ -7,9 +7,9 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use test_support::dist::{self, SHIPPED_FMUS};
 
-/// Sequences per FMU in the suite: 15 000 sequences, about 330 000 calls, in 10-20 s on this
-/// project's loaded 2-core machine (the campaign's own wall times: 8000 per FMU took 19 s at a load
-/// of 15), a few seconds on a quiet one; `cargo xtask fuzz` runs long campaigns.
+/// Sequences per FMU in the suite: 15 000 sequences, about 330 000 calls; the test binary took
+/// 22-40 s on this project's shared 2-core machine at loads of 7-15 (most of it the plant's
+/// sequences), a few seconds on a quiet one. `cargo xtask fuzz` runs long campaigns.
 const SEQUENCES_PER_FMU: u64 = 5000;
 
 fn fuzz(fmus: &[PathBuf], sequences: u64, report: &Path, extra: &[&str]) -> Command {
