@@ -947,7 +947,9 @@ impl<'a> Driver<'a> {
         }
         let time = time_s?;
         if !(time + h).is_finite() || time + h <= time {
-            return Some(format!("time {time} + step {h} is not a later time"));
+            return Some(format!(
+                "time {time:e} s + step {h:e} s is not a later time"
+            ));
         }
         ((current - time).abs() > TIME_MISMATCH * time.abs().max(h)).then(|| {
             format!("currentCommunicationPoint {current} differs from the instance's time {time}")
