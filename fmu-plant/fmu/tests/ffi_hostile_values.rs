@@ -231,7 +231,8 @@ fn a_step_needing_more_sub_steps_than_one_call_affords_is_refused() {
     );
 }
 
-/// Found by the call-sequence fuzzer (fmi-fuzz, seed 20261216, sequence 4324): loads far beyond
+/// Found by the call-sequence fuzzer (fmi-fuzz, seed 20261216, sequence 4324, on the 50 kg
+/// vertebrae of the defaults then): loads far beyond
 /// any body's on a fine mesh (56 elements per segment, 840 dofs) make Newton fail at the nominal
 /// sub-step, and the sub-step halves, succeeds, doubles and fails again, thousands of times: one
 /// step of 0.1 s, which the sub-step count check admits (100 sub-steps), ran for 25 s and returned
@@ -241,7 +242,15 @@ fn a_step_needing_more_sub_steps_than_one_call_affords_is_refused() {
 fn a_step_whose_sub_steps_keep_halving_is_discarded_after_a_bounded_amount_of_work() {
     let i = instantiate();
     assert_eq!(i.setup(0.0), OK);
+    // The masses of the finding's FMU (before the physical defaults): 50 kg per vertebra, radius
+    // of gyration 35/√6 mm (with the 1.8 kg slices the spine deflects past its bound first). Since
+    // the Newton iteration is judged at its tolerance, the halving reaches the smallest sub-step
+    // sooner: the smallest sub-step allowed (1e-12 s) and 1000 iterations keep it halving, as the
+    // finding's did, until the work bound stops it.
     let named = [
+        ("mass.vertebra", 5e-2),
+        ("mass.vertebra_radius_of_gyration", 35.0 / 6f64.sqrt()),
+        ("integrator.min_substep", 1e-12),
         ("load.L3.extra", 47321.09080540229),
         ("load.L1.extra", 0.08057923545627024),
         ("load.L2.P", 27893.91087571616),
@@ -258,6 +267,10 @@ fn a_step_whose_sub_steps_keep_halving_is_discarded_after_a_bounded_amount_of_wo
         );
     }
     assert_eq!(i.set_integer(fmu().vr("beam.elements_per_segment"), 56), OK);
+    assert_eq!(
+        i.set_integer(fmu().vr("integrator.max_newton_iterations"), 1000),
+        OK
+    );
     assert_eq!(i.enter_init(), OK, "{:?}", i.messages());
     assert_eq!(i.exit_init(), OK, "{:?}", i.messages());
     let s = i.step(0.0, 0.1);
