@@ -3,6 +3,7 @@
 
 use crate::delay::{CHANNELS, DelayLine, MAX_DELAY_S};
 use fmi_export::units;
+use fmi_export::variables::Kind;
 use fmi_export::{Context, DefaultExperiment, Model, ModelError, ModelInfo, Variable};
 use serde::{Deserialize, Serialize};
 
@@ -134,6 +135,13 @@ impl Model for TransportDelay {
                 // instant.
                 .depends_on(Vec::<String>::new()),
             );
+        }
+        // The channels carry whatever their source carries (mm, mm/s, ...): no unit, so that a
+        // master connects them to any signal without a unit conversion.
+        for channel in v.iter_mut().skip(1) {
+            if let Kind::Real { unit, .. } = &mut channel.kind {
+                *unit = None;
+            }
         }
         v
     }

@@ -60,3 +60,78 @@ pub fn spine_system(plant: &Path, controller: &Path, parameters: Vec<ParameterBi
         parameters,
     }
 }
+
+/// Instance name of the transport delay in the delayed spine system.
+pub const DELAY: &str = "delay";
+
+/// The plant outputs a controller reads, in the delay's channel order (channel k + 1 of
+/// `TransportDelay` carries signal k): `node.L1.z` .. `node.L5.z`, then `node.L1.z_dot` ..
+/// `node.L5.z_dot`. `systems/spine-delayed.ssd` wires the same channels.
+pub fn delayed_signals() -> Vec<String> {
+    let mut v: Vec<String> = NODE_NAMES.iter().map(|n| format!("node.{n}.z")).collect();
+    v.extend(NODE_NAMES.iter().map(|n| format!("node.{n}.z_dot")));
+    v
+}
+
+/// The spine system with a `TransportDelay` FMU (instance [`DELAY`]) between the plant's node
+/// outputs and the controller's inputs, delaying them by `delay_s` (s); the activations go
+/// straight from controller to plant. The delay's initial outputs are the plant's initial outputs
+/// (the reference positions of `targets_mm`, mm, at rest), so that the controller sees the column
+/// at rest until one delay after the start. `parameters` are applied after the delay's, so they
+/// may set `delay.delay` too.
+pub fn delayed_spine_system(
+    plant: &Path,
+    delay: &Path,
+    controller: &Path,
+    delay_s: f64,
+    targets_mm: [f64; 5],
+    parameters: Vec<ParameterBinding>,
+) -> System {
+    use fmi_master::ssp::Connection;
+    let at = |component: &str, variable: String| Endpoint {
+        component: component.into(),
+        variable,
+    };
+    let mut connections = Vec::new();
+    let mut bindings = vec![ParameterBinding {
+        target: at(DELAY, "delay".into()),
+        value: delay_s.to_string(),
+    }];
+    for (k, signal) in delayed_signals().into_iter().enumerate() {
+        connections.push(Connection {
+            start: at(PLANT, signal.clone()),
+            end: at(DELAY, format!("u[{}]", k + 1)),
+        });
+        connections.push(Connection {
+            start: at(DELAY, format!("y[{}]", k + 1)),
+            end: at(CONTROLLER, signal),
+        });
+        let start = if k < 5 { targets_mm[k] } else { 0.0 };
+        bindings.push(ParameterBinding {
+            target: at(DELAY, format!("y_start[{}]", k + 1)),
+            value: start.to_string(),
+        });
+    }
+    for muscle in fmu_plant::names::MUSCLE_NAMES {
+        let name = format!("muscle.{muscle}.activation");
+        connections.push(Connection {
+            start: at(CONTROLLER, name.clone()),
+            end: at(PLANT, name),
+        });
+    }
+    bindings.extend(parameters);
+    let component = |name: &str, source: &Path| Component {
+        name: name.into(),
+        source: source.to_path_buf(),
+    };
+    System {
+        name: "spine-delayed".into(),
+        components: vec![
+            component(PLANT, plant),
+            component(DELAY, delay),
+            component(CONTROLLER, controller),
+        ],
+        wiring: Wiring::Explicit(connections),
+        parameters: bindings,
+    }
+}

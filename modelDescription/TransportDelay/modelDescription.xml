@@ -1,10 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TransportDelay" guid="{54bb0bd8-0a57-52b6-a650-bb936f613403}" description="Ten real signals delayed by a fixed time: y[k](t) = u[k](t - delay), the initial output held until one delay after the start" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TransportDelay" guid="{c541ebdc-73ca-5929-8695-34edc462d874}" description="Ten real signals delayed by a fixed time: y[k](t) = u[k](t - delay), the initial output held until one delay after the start" author="spine-cosim" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmi-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TransportDelay" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
-    <Unit name="1">
-      <BaseUnit/>
-    </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
     </Unit>
@@ -30,123 +27,123 @@
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="y_start[1]" valueReference="1" description="Initial output of channel 1: y[1] until one delay after the start time" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+      <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="y_start[2]" valueReference="2" description="Initial output of channel 2: y[2] until one delay after the start time" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+      <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="y_start[3]" valueReference="3" description="Initial output of channel 3: y[3] until one delay after the start time" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+      <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="y_start[4]" valueReference="4" description="Initial output of channel 4: y[4] until one delay after the start time" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+      <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="y_start[5]" valueReference="5" description="Initial output of channel 5: y[5] until one delay after the start time" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+      <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="y_start[6]" valueReference="6" description="Initial output of channel 6: y[6] until one delay after the start time" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+      <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="y_start[7]" valueReference="7" description="Initial output of channel 7: y[7] until one delay after the start time" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+      <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="y_start[8]" valueReference="8" description="Initial output of channel 8: y[8] until one delay after the start time" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+      <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="y_start[9]" valueReference="9" description="Initial output of channel 9: y[9] until one delay after the start time" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+      <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="y_start[10]" valueReference="10" description="Initial output of channel 10: y[10] until one delay after the start time" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+      <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="u[1]" valueReference="11" description="Input of channel 1, held over each communication step" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+      <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="u[2]" valueReference="12" description="Input of channel 2, held over each communication step" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+      <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="u[3]" valueReference="13" description="Input of channel 3, held over each communication step" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+      <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="u[4]" valueReference="14" description="Input of channel 4, held over each communication step" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+      <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="u[5]" valueReference="15" description="Input of channel 5, held over each communication step" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+      <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="u[6]" valueReference="16" description="Input of channel 6, held over each communication step" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+      <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="u[7]" valueReference="17" description="Input of channel 7, held over each communication step" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+      <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="u[8]" valueReference="18" description="Input of channel 8, held over each communication step" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+      <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="u[9]" valueReference="19" description="Input of channel 9, held over each communication step" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+      <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="u[10]" valueReference="20" description="Input of channel 10, held over each communication step" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+      <Real start="0.0"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="y[1]" valueReference="21" description="Output of channel 1: u[1] one delay earlier" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+      <Real/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="y[2]" valueReference="22" description="Output of channel 2: u[2] one delay earlier" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+      <Real/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="y[3]" valueReference="23" description="Output of channel 3: u[3] one delay earlier" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+      <Real/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="y[4]" valueReference="24" description="Output of channel 4: u[4] one delay earlier" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+      <Real/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="y[5]" valueReference="25" description="Output of channel 5: u[5] one delay earlier" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+      <Real/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="y[6]" valueReference="26" description="Output of channel 6: u[6] one delay earlier" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+      <Real/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="y[7]" valueReference="27" description="Output of channel 7: u[7] one delay earlier" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+      <Real/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="y[8]" valueReference="28" description="Output of channel 8: u[8] one delay earlier" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+      <Real/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="y[9]" valueReference="29" description="Output of channel 9: u[9] one delay earlier" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+      <Real/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="y[10]" valueReference="30" description="Output of channel 10: u[10] one delay earlier" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+      <Real/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

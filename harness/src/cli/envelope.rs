@@ -5,23 +5,32 @@
 //! A run passes when it reaches the stop time, the largest |e| over the five nodes at the end is
 //! below `--error-limit`, and no level ends co-activated (weaker-side activation above
 //! `--coactivation`). The (case, order) pairs are searched in parallel.
+//!
+//! With `--hold START,DURATION` the varied quantity is a plant input held at the run's value over
+//! that interval (a perturbation: `plant.load.L1.extra`, `plant.load.L1.moment`), and a run passes
+//! when it completes with the largest |e| from START on below `--peak-limit`. With `--delay-fmu`
+//! the TransportDelay FMU sits between the plant's node outputs and the controller (vary
+//! `delay.delay`). `--at V` judges one value: the one command that reproduces a run of a search.
 
 use std::io::Write;
 use std::path::PathBuf;
+use std::sync::Arc;
 
 use anyhow::{Context, bail};
 use clap::{Args, ValueEnum};
 use rayon::prelude::*;
 use serde::Serialize;
 
-use fmi_master::master::{Algorithm, Experiment};
-use fmi_master::ssp::{Endpoint, ParameterBinding};
+use fmi_master::fmi::{Causality, NullSink};
+use fmi_master::master::{Algorithm, Experiment, MasterError, Simulation};
+use fmi_master::results::ResultSink;
+use fmi_master::ssp::{Endpoint, ParameterBinding, System};
 
 use super::run::{AlgorithmArg, case_parameters, parse_set, spine_fmu_files};
 use crate::envelope::{Envelope, Finding, Scale, Search, largest_passing};
 use crate::report::cosim::targets_mm;
 use crate::spine::convergence::{Criteria, LoopMetrics, run_into};
-use crate::spine::spine_system;
+use crate::spine::{delayed_spine_system, spine_system};
 
 /// How the range is split.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -95,6 +104,30 @@ pub struct EnvelopeArgs {
     /// Plant FMU (default: <dist>/SpinePlant.fmu).
     #[arg(long, value_name = "F.fmu")]
     pub plant: Option<PathBuf>,
+    /// Hold the varied quantity as a plant input (e.g. `plant.load.L1.extra`, N, or
+    /// `plant.load.L1.moment`, N·mm) at the run's value from START s for DURATION s, and 0 before
+    /// and after, instead of setting a parameter. A run then passes when it reaches the stop time
+    /// with the largest |e| over the five nodes from START on below --peak-limit.
+    #[arg(
+        long,
+        value_name = "START,DURATION",
+        value_delimiter = ',',
+        num_args = 1
+    )]
+    pub hold: Option<Vec<f64>>,
+    /// With --hold: the largest |e| (mm) allowed from START to the stop time (the paper's 2 mm
+    /// band).
+    #[arg(long, value_name = "MM", default_value_t = 2.0)]
+    pub peak_limit: f64,
+    /// Put this TransportDelay FMU (instance `delay`) between the plant's node outputs and the
+    /// controller's inputs; its delay is the parameter `delay.delay` (s), 10 ms unless set or
+    /// varied, and its initial outputs are the plant's initial outputs.
+    #[arg(long, value_name = "F.fmu")]
+    pub delay_fmu: Option<PathBuf>,
+    /// Judge one value only (every case and order given) instead of searching the range: the one
+    /// command that reproduces a run of a search.
+    #[arg(long, value_name = "V", allow_negative_numbers = true)]
+    pub at: Option<f64>,
     /// Print the searches as JSON (every run with its figures) instead of one line each.
     #[arg(long)]
     pub json: bool,
@@ -105,6 +138,12 @@ pub struct EnvelopeArgs {
 enum Varied {
     Step,
     Parameter(Endpoint),
+    /// An input held at the value over [start, start + duration) s, 0 otherwise.
+    HeldInput {
+        target: Endpoint,
+        start_s: f64,
+        duration_s: f64,
+    },
 }
 
 /// One (case, order) search.
@@ -137,6 +176,9 @@ pub fn run(args: &EnvelopeArgs, out: &mut dyn Write) -> anyhow::Result<()> {
         .iter()
         .flat_map(|&c| args.algorithm.iter().map(move |&a| (c, a)))
         .collect();
+    if let Some(value) = args.at {
+        return judge_one_value(&plan, &pairs, value, out);
+    }
     let results = pairs
         .par_iter()
         .map(|&(case, algorithm)| plan.search_case(case, algorithm))
@@ -149,6 +191,29 @@ pub fn run(args: &EnvelopeArgs, out: &mut dyn Write) -> anyhow::Result<()> {
         return Ok(());
     }
     write_lines(args, &plan, &results, out)
+}
+
+/// `--at`: one run per (case, order) at `value`, one line each.
+fn judge_one_value(
+    plan: &Plan,
+    pairs: &[(u8, AlgorithmArg)],
+    value: f64,
+    out: &mut dyn Write,
+) -> anyhow::Result<()> {
+    let results = pairs
+        .par_iter()
+        .map(|&(case, algorithm)| plan.judge(case, algorithm, value))
+        .collect::<Vec<Result<(bool, String), String>>>();
+    for (&(case, algorithm), r) in pairs.iter().zip(results) {
+        let (passed, detail) = r.map_err(anyhow::Error::msg)?;
+        writeln!(
+            out,
+            "case {case} {}: {value:.4e}: {} {detail}",
+            algorithm_name(algorithm),
+            if passed { "pass" } else { "FAIL" }
+        )?;
+    }
+    Ok(())
 }
 
 /// The search axis, mirrored when the range runs from a passing high end to a failing low end:
@@ -282,8 +347,19 @@ impl<'a> Plan<'a> {
                 });
                 self.args.step
             }
+            Varied::HeldInput { .. } => self.args.step,
         };
-        let system = spine_system(&self.plant, &self.controller, parameters);
+        let system = match &self.args.delay_fmu {
+            Some(delay) => delayed_spine_system(
+                &self.plant,
+                delay,
+                &self.controller,
+                DEFAULT_LOOP_DELAY_S,
+                targets_mm(),
+                parameters,
+            ),
+            None => spine_system(&self.plant, &self.controller, parameters),
+        };
         let experiment = Experiment {
             start: 0.0,
             stop: self.args.stop,
@@ -297,6 +373,23 @@ impl<'a> Plan<'a> {
             tolerance: None,
         };
         experiment.validate().map_err(|e| e.to_string())?;
+        if let Varied::HeldInput {
+            target,
+            start_s,
+            duration_s,
+        } = &self.varied
+        {
+            let held = HeldInput {
+                target,
+                value,
+                start_s: *start_s,
+                end_s: start_s + duration_s,
+            };
+            let mut metrics =
+                LoopMetrics::new(targets_mm(), self.criteria.error_limit_mm, *start_s);
+            let completed = run_holding(&system, experiment, &held, &mut metrics)?;
+            return Ok(judge_peak(&metrics, self.args.peak_limit, completed));
+        }
         let mut metrics =
             LoopMetrics::new(targets_mm(), self.criteria.error_limit_mm, f64::INFINITY);
         let completed = run_into(&system, experiment, &mut metrics)?;
@@ -304,9 +397,107 @@ impl<'a> Plan<'a> {
     }
 }
 
-/// What `--vary` names: the exchange step, or a variable.
+/// The delay of `--delay-fmu` unless `delay.delay` is set or varied (s).
+const DEFAULT_LOOP_DELAY_S: f64 = 0.01;
+
+/// A plant input held at `value` over [`start_s`, `end_s`) and 0 otherwise.
+struct HeldInput<'a> {
+    target: &'a Endpoint,
+    value: f64,
+    start_s: f64,
+    end_s: f64,
+}
+
+impl HeldInput<'_> {
+    /// The input's value over the step that starts at `t` (s); the ends are communication
+    /// points to within 1e-9 s.
+    fn at(&self, t: f64) -> f64 {
+        if t >= self.start_s - 1e-9 && t < self.end_s - 1e-9 {
+            self.value
+        } else {
+            0.0
+        }
+    }
+}
+
+/// Runs `system` one step at a time, setting the held input before each step and recording into
+/// `metrics` every `record_every` steps (and at the end). Errors as [`run_into`].
+fn run_holding(
+    system: &System,
+    experiment: Experiment,
+    held: &HeldInput,
+    metrics: &mut LoopMetrics,
+) -> Result<Result<(), String>, String> {
+    let record_every = experiment.record_every;
+    let mut sim = Simulation::new(system, experiment, Arc::new(NullSink))
+        .map_err(|e| format!("cannot set up the system: {e}"))?;
+    let component = &held.target.component;
+    let instance = sim.instance_mut(component).ok_or_else(|| {
+        format!(
+            "--vary {}: no instance `{component}`",
+            held.target.qualified()
+        )
+    })?;
+    let variable = instance
+        .variable(&held.target.variable)
+        .map_err(|e| format!("--vary {}: {e}", held.target.qualified()))?;
+    if variable.causality != Causality::Input {
+        return Err(format!(
+            "--vary {} with --hold: the variable must be an input (e.g. plant.load.L1.extra)",
+            held.target.qualified()
+        ));
+    }
+    let reference = variable.value_reference;
+    metrics.begin(sim.columns()).map_err(|e| e.to_string())?;
+    loop {
+        let t = sim.time();
+        if sim.steps_done() % record_every == 0 || sim.is_finished() {
+            sim.record(metrics).map_err(|e| e.to_string())?;
+        }
+        if sim.is_finished() {
+            return Ok(Ok(()));
+        }
+        sim.instance_mut(component)
+            .ok_or_else(|| format!("no instance `{component}`"))?
+            .set_real(&[reference], &[held.at(t)])
+            .map_err(|e| e.to_string())?;
+        match sim.step() {
+            Ok(()) => {}
+            Err(MasterError::Step(f)) => return Ok(Err(f.to_string())),
+            Err(e) => return Err(e.to_string()),
+        }
+    }
+}
+
+/// A held-input run passes when it completed and its largest |e| from the hold's start on stayed
+/// below `peak_limit_mm`.
+fn judge_peak(
+    metrics: &LoopMetrics,
+    peak_limit_mm: f64,
+    completed: Result<(), String>,
+) -> (bool, String) {
+    let peak = metrics.peak_abs_error_after_split_mm;
+    match completed {
+        Err(why) => (
+            false,
+            format!("run stopped: {why} (peak |e| {peak:.3e} mm before)"),
+        ),
+        Ok(()) => (
+            peak < peak_limit_mm,
+            format!(
+                "peak |e| {peak:.3e} mm from the hold's start (limit {peak_limit_mm}), |e| {:.3e} mm at the end, peak force {:.1} N before",
+                metrics.final_abs_error_after_split_mm, metrics.peak_muscle_force_n
+            ),
+        ),
+    }
+}
+
+/// What `--vary` names: the exchange step, a variable, or (with `--hold`) an input held.
 fn varied(args: &EnvelopeArgs) -> anyhow::Result<Varied> {
     if args.vary == "step" {
+        if args.hold.is_some() {
+            bail!("--hold: the step cannot be held; vary a plant input, e.g. plant.load.L1.extra");
+        }
         return Ok(Varied::Step);
     }
     let target = Endpoint::parse(&args.vary).with_context(|| {
@@ -315,7 +506,43 @@ fn varied(args: &EnvelopeArgs) -> anyhow::Result<Varied> {
             args.vary
         )
     })?;
-    Ok(Varied::Parameter(target))
+    match args.hold.as_deref() {
+        None => Ok(Varied::Parameter(target)),
+        Some(&[start_s, duration_s]) => {
+            if !(start_s.is_finite()
+                && start_s >= 0.0
+                && duration_s.is_finite()
+                && duration_s > 0.0)
+            {
+                bail!("--hold {start_s},{duration_s}: expected START >= 0 and DURATION > 0 (s)");
+            }
+            if start_s + duration_s > args.stop {
+                bail!(
+                    "--hold {start_s},{duration_s}: the hold must end by the stop time {} s",
+                    args.stop
+                );
+            }
+            if !(args.peak_limit.is_finite() && args.peak_limit > 0.0) {
+                bail!(
+                    "--peak-limit {}: must be finite and > 0 (mm)",
+                    args.peak_limit
+                );
+            }
+            Ok(Varied::HeldInput {
+                target,
+                start_s,
+                duration_s,
+            })
+        }
+        Some(other) => bail!(
+            "--hold {}: expected START,DURATION (two numbers, s)",
+            other
+                .iter()
+                .map(|v| v.to_string())
+                .collect::<Vec<_>>()
+                .join(",")
+        ),
+    }
 }
 
 /// One line per (case, order) with the boundary found, then one line per run.
