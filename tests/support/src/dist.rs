@@ -1,5 +1,5 @@
 //! The packaged FMUs of `cargo xtask dist`: the folder (`$SPINE_DIST`, else `<repo>/dist`), one
-//! archive by model identifier, and `dist/manifest.json`, the list dist wrote. A missing one is a
+//! archive by model identifier (FMI 2.0 in the folder, FMI 3.0 in its `fmi3/`), and `dist/manifest.json`, the list dist wrote. A missing one is a
 //! skip or a failure as [`crate::require`] says.
 
 use std::path::PathBuf;
@@ -23,6 +23,20 @@ pub fn dist_dir() -> PathBuf {
 /// `<dist>/<model_id>.fmu`, or `None` (a failure when required) if it is not there.
 pub fn fmu(model_id: &str) -> Option<PathBuf> {
     let path = dist_dir().join(format!("{model_id}.fmu"));
+    if path.is_file() {
+        Some(path)
+    } else {
+        missing(&format!(
+            "{} not found (run `cargo xtask dist` or set SPINE_DIST)",
+            path.display()
+        ))
+    }
+}
+
+/// `<dist>/fmi3/<model_id>.fmu`, the FMI 3.0 archive `cargo xtask dist` writes beside the FMI
+/// 2.0 one, or `None` (a failure when required) if it is not there.
+pub fn fmu3(model_id: &str) -> Option<PathBuf> {
+    let path = dist_dir().join("fmi3").join(format!("{model_id}.fmu"));
     if path.is_file() {
         Some(path)
     } else {
