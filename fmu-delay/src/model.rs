@@ -172,6 +172,14 @@ impl Model for TransportDelay {
                 "fmi2DoStep before the delay line was built at the end of initialisation",
             ));
         };
+        if let Some(k) = self.input.iter().position(|u| !u.is_finite()) {
+            return Err(ModelError::error(format!(
+                "u[{}] is {}: the delay line carries finite signals only (the value would come out \
+                 one delay later as an output that is not a number); set a finite input",
+                k + 1,
+                self.input[k]
+            )));
+        }
         line.step(current_time, step, &self.input);
         Ok(())
     }
