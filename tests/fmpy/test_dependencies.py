@@ -165,12 +165,20 @@ def started(md, unzipped, version: int):
     return fmu, fmu
 
 
-@pytest.mark.parametrize("version", [2, 3])
-def test_declared_output_dependencies_are_the_probed_ones(model_id, packaged_fmu, version):
+def test_declared_output_dependencies_are_the_probed_ones(model_id, packaged_fmu):
+    """Every FMI 2.0 FMU of the manifest."""
+    check_declared_dependencies(model_id, packaged_fmu, 2)
+
+
+@pytest.mark.parametrize("fmi3_id", sorted(FMI3_IDS))
+def test_declared_output_dependencies_are_the_probed_ones_in_fmi3(fmi3_id):
+    """Every FMU with an FMI 3.0 archive."""
+    check_declared_dependencies(fmi3_id, fmu3_path(fmi3_id), 3)
+
+
+def check_declared_dependencies(model_id, path, version):
+    """Probes the FMU at `path` (FMI `version`) and compares with its declared dependencies."""
     assert model_id in WARM_UP, f"{model_id}: add its warm-up to WARM_UP"
-    if version == 3 and model_id not in FMI3_IDS:
-        pytest.skip(f"{model_id} has no FMI 3.0 build")
-    path = packaged_fmu if version == 2 else fmu3_path(model_id)
     md = read_model_description(str(path))
     vrs = {v.name: v.valueReference for v in md.modelVariables}
     inputs = [v.name for v in md.modelVariables if v.causality == "input"]
