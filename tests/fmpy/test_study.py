@@ -158,10 +158,15 @@ def test_separately_started_scheduler_and_workers_give_the_serial_rows(small_spe
             [str(dask), "scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard", "--scheduler-file", str(scheduler_file)],
             cwd=folder, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
         ))
+        # The scheduler creates the file before it has written it: wait for a whole JSON document.
         deadline = time.monotonic() + 60
-        while not scheduler_file.is_file() and time.monotonic() < deadline:
-            time.sleep(0.1)
-        address = json.loads(scheduler_file.read_text())["address"]
+        address = None
+        while address is None and time.monotonic() < deadline:
+            try:
+                address = json.loads(scheduler_file.read_text())["address"]
+            except (FileNotFoundError, json.JSONDecodeError, KeyError):
+                time.sleep(0.1)
+        assert address, f"the dask scheduler wrote no address to {scheduler_file} within 60 s"
         for i in range(2):
             processes.append(subprocess.Popen(
                 [str(dask), "worker", address, "--nworkers", "1", "--nthreads", "1", "--no-dashboard",
