@@ -536,6 +536,45 @@ pub fn check_model_description3_file<M: Model>(path: &std::path::Path) -> Result
     check_text_file(path, described.model_description_xml3())
 }
 
+/// Checks that `M`'s FMI 3.0 description is its FMI 2.0 variable table: every variable under the
+/// same value reference, the FMI 2.0 GUID as the instantiationToken, each output's `<Output>` with
+/// the table's dependencies, and `time` as the independent variable one past the table. `Err`
+/// names the first thing that differs.
+pub fn check_fmi3_description_is_the_fmi2_table<M: Model>() -> Result<(), String> {
+    let d = Described::<M>::try_new()?;
+    let xml = d.model_description_xml3();
+    if !xml.contains("fmiVersion=\"3.0\"") {
+        return Err("the FMI 3.0 description does not say fmiVersion=\"3.0\"".into());
+    }
+    if !xml.contains(&format!("instantiationToken=\"{}\"", d.guid())) {
+        return Err(format!(
+            "instantiationToken is not the FMI 2.0 GUID {}",
+            d.guid()
+        ));
+    }
+    for (vr, v) in d.variables.iter().enumerate() {
+        if !xml.contains(&format!("name=\"{}\" valueReference=\"{vr}\"", v.name)) {
+            return Err(format!("{} (value reference {vr}) missing", v.name));
+        }
+        if v.causality == Causality::Output {
+            let deps: Vec<String> = d.direct_inputs[vr].iter().map(u32::to_string).collect();
+            if !xml.contains(&format!(
+                "<Output valueReference=\"{vr}\" dependencies=\"{}\"",
+                deps.join(" ")
+            )) {
+                return Err(format!("{}'s <Output>", v.name));
+            }
+        }
+    }
+    if !xml.contains(&format!(
+        "name=\"time\" valueReference=\"{}\" description=\"Simulation time\" causality=\"independent\"",
+        d.variables.len()
+    )) {
+        return Err("no independent variable `time` one past the table".into());
+    }
+    Ok(())
+}
+
 fn check_text_file(path: &std::path::Path, code: &str) -> Result<(), String> {
     if std::env::var("UPDATE_MODEL_DESCRIPTION").as_deref() == Ok("1") {
         if let Some(dir) = path.parent() {

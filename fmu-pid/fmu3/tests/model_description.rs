@@ -2,7 +2,7 @@
 //! Regenerate after a deliberate change with:
 //! `UPDATE_MODEL_DESCRIPTION=1 cargo test -p pid-controller-fmu3 --test model_description`
 
-use fmi_export::{Described, check_model_description3_file};
+use fmi_export::{check_fmi3_description_is_the_fmi2_table, check_model_description3_file};
 use std::path::PathBuf;
 
 type Fmu = pid_controller_fmu3::PidControllerFmu;
@@ -23,30 +23,7 @@ fn checked_in_model_description_matches_the_code() {
 /// the same token as the FMI 2.0 GUID, and the dependencies of the same table.
 #[test]
 fn the_fmi3_description_is_the_fmi2_table() {
-    let d = Described::<Fmu>::try_new().unwrap();
-    let xml = d.model_description_xml3();
-    assert!(xml.contains("fmiVersion=\"3.0\""));
-    assert!(xml.contains(&format!("instantiationToken=\"{}\"", d.guid())));
-    for (vr, v) in d.variables.iter().enumerate() {
-        assert!(
-            xml.contains(&format!("name=\"{}\" valueReference=\"{vr}\"", v.name)),
-            "{} (value reference {vr}) missing",
-            v.name
-        );
-        if v.causality == fmi_export::Causality::Output {
-            let deps: Vec<String> = d.direct_inputs[vr].iter().map(u32::to_string).collect();
-            assert!(
-                xml.contains(&format!(
-                    "<Output valueReference=\"{vr}\" dependencies=\"{}\"",
-                    deps.join(" ")
-                )),
-                "{}'s <Output>",
-                v.name
-            );
-        }
+    if let Err(e) = check_fmi3_description_is_the_fmi2_table::<Fmu>() {
+        panic!("{e}");
     }
-    assert!(xml.contains(&format!(
-        "name=\"time\" valueReference=\"{}\" description=\"Simulation time\" causality=\"independent\"",
-        d.variables.len()
-    )));
 }
