@@ -23,7 +23,7 @@ from conftest import fmu3_path
 LEVELS = ["L1", "L2", "L3", "L4", "L5"]
 TARGET_Z_MM = [10.0, 6.2, 3.0, 1.7, 0.4]
 STEP_S = 1e-3
-FMI3_IDS = {"SpinePlant", "NeuroFuzzyController", "PidController"}
+FMI3_IDS = {"SpinePlant", "NeuroFuzzyController", "PidController", "TransportDelay"}
 """The FMUs with an FMI 3.0 archive (xtask/src/fmus.rs)."""
 
 
@@ -41,8 +41,6 @@ def probe_deltas(name: str) -> list[float]:
         return [50.0, -50.0]
     if name.startswith("u["):
         return [1.0, -1.0]
-    if name.startswith("u["):
-        return [0.5, -0.5]
     raise AssertionError(f"no probe step for input {name}: add one")
 
 
@@ -96,8 +94,6 @@ WARM_UP = {
     # At the start values every level sits on its target at rest with a zero integral: u = 0, so
     # the up and down probes each switch on one side.
     "PidController": lambda fmu, vrs, time_s: time_s,
-    # Its outputs are the inputs of one delay earlier: none reads an input of the same instant.
-    "TransportDelay": lambda fmu, vrs, time_s: time_s,
 }
 
 

@@ -21,7 +21,7 @@ from fmpy.validation import validate_fmu
 
 from conftest import fmu3_path, fmu_path
 
-IDS = ["SpinePlant", "NeuroFuzzyController", "PidController"]
+IDS = ["SpinePlant", "NeuroFuzzyController", "PidController", "TransportDelay"]
 LEVELS = ["L1", "L2", "L3", "L4", "L5"]
 STEP_S = 1e-3
 
@@ -86,7 +86,8 @@ class Loaded:
         self.version = version
         self.fmu = FMU3Slave(**args) if version == 3 else FMU2Slave(**args)
 
-    def start(self, **instantiate):
+    def start(self, parameters=None, **instantiate):
+        """Instantiates and initialises, setting `parameters` ({name: value}) in initialisation mode."""
         if self.version == 3:
             self.fmu.instantiate(**instantiate)
             self.fmu.enterInitializationMode(startTime=0.0)
@@ -94,6 +95,8 @@ class Loaded:
             self.fmu.instantiate(**instantiate)
             self.fmu.setupExperiment(startTime=0.0)
             self.fmu.enterInitializationMode()
+        for name, value in (parameters or {}).items():
+            self.set([name], [value])
         self.fmu.exitInitializationMode()
 
     def get(self, names):
@@ -118,6 +121,28 @@ class Loaded:
 
 NODE_OUTPUTS = [f"node.{l}.{q}" for l in LEVELS for q in ("z", "z_dot")]
 ACTIVATIONS = [f"muscle.{l}_{s}.activation" for l in LEVELS for s in ("left", "right")]
+DELAY_INPUTS = [f"u[{k}]" for k in range(1, 11)]
+DELAY_OUTPUTS = [f"y[{k}]" for k in range(1, 11)]
+
+
+def delay_input(n: int) -> list[float]:
+    """TransportDelay's inputs at step n: a different value on every channel and at every step."""
+    return [0.5 * (n % 7) - 0.01 * n + 0.1 * k for k in range(len(DELAY_INPUTS))]
+
+
+def delay_run(version: int, steps: int, delay_s: float, step_s: float = STEP_S, name: str = "delay"):
+    """TransportDelay of one FMI version driven by `delay_input`: the outputs after each step."""
+    fmu = Loaded((fmu3_path if version == 3 else fmu_path)("TransportDelay"), version, name)
+    fmu.start({"delay": delay_s, **{f"y_start[{k}]": -1.0 - k for k in range(1, 11)}})
+    trace = []
+    try:
+        for n in range(steps):
+            fmu.set(DELAY_INPUTS, delay_input(n))
+            fmu.step(n * step_s, step_s)
+            trace.append(list(fmu.get(DELAY_OUTPUTS)))
+    finally:
+        fmu.close()
+    return trace
 
 
 def closed_loop(version: int, controller: str, steps: int):
@@ -158,6 +183,18 @@ def test_the_fmi3_loop_gives_the_fmi2_results(controller):
     worst = max(abs(a - b) for r2, r3 in zip(two, three) for a, b in zip(r2, r3))
     assert worst <= 1e-9, f"FMI 3.0 and FMI 2.0 differ by {worst}"
     assert max(abs(a) for row in two for a in row[len(NODE_OUTPUTS):]) > 0.0, "the controller never acted"
+
+
+@pytest.mark.parametrize("delay_steps, lag", [(5, 4), (3.4, 3)])
+def test_the_fmi3_delay_gives_the_fmi2_outputs_bit_for_bit(delay_steps, lag):
+    # A multiple of the step (exact delay) and a delay between multiples (the input held one delay
+    # earlier): 100 steps, past the delay, so the outputs are the initial ones and then inputs.
+    # After step n the output is the input of step n - lag.
+    two = delay_run(2, 100, delay_steps * STEP_S)
+    three = delay_run(3, 100, delay_steps * STEP_S)
+    assert [[x.hex() for x in row] for row in three] == [[x.hex() for x in row] for row in two]
+    assert three[0] == [-1.0 - k for k in range(1, 11)], "the initial output is held"
+    assert three[-1] == delay_input(99 - lag)
 
 
 def test_variable_dependencies_functions_match_the_description(fmi3_id):
@@ -202,9 +239,10 @@ def logged(messages):
     return log
 
 
-def test_illegal_calls_fail_with_a_logged_reason():
+@pytest.mark.parametrize("fmu_id, an_input", [("PidController", "node.L1.z"), ("TransportDelay", "u[1]")])
+def test_illegal_calls_fail_with_a_logged_reason(fmu_id, an_input):
     messages = []
-    fmu = Loaded(fmu3_path("PidController"), 3)
+    fmu = Loaded(fmu3_path(fmu_id), 3)
     fmu.fmu.instantiate(logMessage=logged(messages))
     try:
         # A step before initialisation, then an input set to NaN and to infinity.
@@ -215,7 +253,7 @@ def test_illegal_calls_fail_with_a_logged_reason():
         fmu.fmu.enterInitializationMode(startTime=0.0)
         fmu.fmu.exitInitializationMode()
         with pytest.raises(FMICallException):
-            fmu.set(["node.L1.z"], [float("nan")])
+            fmu.set([an_input], [float("nan")])
         assert any("NaN" in m for _, m in messages), messages
         fmu.fmu.reset()
         # The unsupported parts of the standard: an error naming why.
@@ -229,61 +267,73 @@ def test_illegal_calls_fail_with_a_logged_reason():
         shutil.rmtree(fmu.dir, ignore_errors=True)
     # Model Exchange and event mode are refused at instantiation, with the reason logged.
     messages.clear()
-    fmu = Loaded(fmu3_path("PidController"), 3)
+    fmu = Loaded(fmu3_path(fmu_id), 3)
     with pytest.raises(Exception):
         fmu.fmu.instantiate(eventModeUsed=True, logMessage=logged(messages))
     assert any("hasEventMode" in m for _, m in messages), messages
     shutil.rmtree(fmu.dir, ignore_errors=True)
 
 
+def restore_drive(model_id: str, fmu: Loaded, n: int):
+    """The inputs of step n in the restore test: constant activations for the plant, a new value
+    on every channel at every step for the delay (so its saved state holds a history)."""
+    if model_id == "SpinePlant":
+        fmu.set(ACTIVATIONS, [0.2] * 10)
+    else:
+        fmu.set(DELAY_INPUTS, delay_input(n))
+
+
+RESTORE_OUTPUTS = {"SpinePlant": NODE_OUTPUTS, "TransportDelay": DELAY_OUTPUTS}
+
 RESTORE_CHILD = r"""
 import sys
 sys.path.insert(0, sys.argv[1])
-from test_fmi3 import Loaded, NODE_OUTPUTS, STEP_S
+from test_fmi3 import Loaded, RESTORE_OUTPUTS, STEP_S, restore_drive
 from conftest import fmu3_path
-state_file, t0 = sys.argv[2], float(sys.argv[3])
-plant = Loaded(fmu3_path("SpinePlant"), 3, "child")
-plant.start()
-state = plant.fmu.deserializeFMUState(open(state_file, "rb").read())
-plant.fmu.setFMUState(state)
-t = t0
-for _ in range(50):
-    plant.step(t, STEP_S)
-    t += STEP_S
-print(" ".join(x.hex() for x in plant.get(NODE_OUTPUTS)))
+model_id, state_file, n0 = sys.argv[2], sys.argv[3], int(sys.argv[4])
+fmu = Loaded(fmu3_path(model_id), 3, "child")
+fmu.start()
+state = fmu.fmu.deserializeFMUState(open(state_file, "rb").read())
+fmu.fmu.setFMUState(state)
+for n in range(n0, n0 + 50):
+    restore_drive(model_id, fmu, n)
+    fmu.step(n * STEP_S, STEP_S)
+print(" ".join(x.hex() for x in fmu.get(RESTORE_OUTPUTS[model_id])))
 """
 
 
-def test_a_serialized_state_restores_bit_for_bit_in_another_process(tmp_path):
-    plant = Loaded(fmu3_path("SpinePlant"), 3)
-    plant.start()
-    t = 0.0
-    plant.set(ACTIVATIONS, [0.2] * 10)
-    for _ in range(100):
-        plant.step(t, STEP_S)
-        t += STEP_S
-    state = plant.fmu.getFMUState()
-    (tmp_path / "state.bin").write_bytes(plant.fmu.serializeFMUState(state))
-    t0 = t
-    for _ in range(50):
-        plant.step(t, STEP_S)
-        t += STEP_S
-    here = " ".join(x.hex() for x in plant.get(NODE_OUTPUTS))
-    plant.fmu.freeFMUState(state)
-    plant.close()
+@pytest.mark.parametrize("fmu_id", sorted(RESTORE_OUTPUTS))
+def test_a_serialized_state_restores_bit_for_bit_in_another_process(fmu_id, tmp_path):
+    fmu = Loaded(fmu3_path(fmu_id), 3)
+    fmu.start()
+    for n in range(100):
+        restore_drive(fmu_id, fmu, n)
+        fmu.step(n * STEP_S, STEP_S)
+    state = fmu.fmu.getFMUState()
+    (tmp_path / "state.bin").write_bytes(fmu.fmu.serializeFMUState(state))
+    for n in range(100, 150):
+        restore_drive(fmu_id, fmu, n)
+        fmu.step(n * STEP_S, STEP_S)
+    here = " ".join(x.hex() for x in fmu.get(RESTORE_OUTPUTS[fmu_id]))
+    fmu.fmu.freeFMUState(state)
+    fmu.close()
     from conftest import REPO
 
     child = subprocess.run(
-        [sys.executable, "-c", RESTORE_CHILD, str(REPO / "tests" / "fmpy"), str(tmp_path / "state.bin"), repr(t0)],
+        [sys.executable, "-c", RESTORE_CHILD, str(REPO / "tests" / "fmpy"), fmu_id, str(tmp_path / "state.bin"), "100"],
         capture_output=True, text=True, timeout=300,
     )
     assert child.returncode == 0, child.stderr
     assert child.stdout.strip().splitlines()[-1] == here
 
 
-def test_instances_in_parallel_threads_match_one_alone():
+@pytest.mark.parametrize("fmu_id", ["PidController", "TransportDelay"])
+def test_instances_in_parallel_threads_match_one_alone(fmu_id):
     def run(out, key):
-        out[key] = closed_loop(3, "PidController", 100)
+        if fmu_id == "TransportDelay":
+            out[key] = delay_run(3, 300, 3.4 * STEP_S, name=f"delay{key}")
+        else:
+            out[key] = closed_loop(3, fmu_id, 100)
 
     alone = {}
     run(alone, "alone")

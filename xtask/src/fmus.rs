@@ -70,7 +70,11 @@ pub const FMUS: &[FmuSpec] = &[
         package: "transport-delay-fmu",
         lib_file: "libtransport_delay_fmu.so",
         crate_dir: "fmu-delay",
-        fmi3: None,
+        fmi3: Some(Fmi3Build {
+            package: "transport-delay-fmu3",
+            lib_file: "libtransport_delay_fmu3.so",
+            crate_dir: "fmu-delay/fmu3",
+        }),
     },
 ];
 
