@@ -263,6 +263,7 @@ BAD_SPECS = [
     ("missing FMU", ("SpinePlant.fmu", "NoSuchPlant.fmu"), "NoSuchPlant.fmu does not exist"),
     ("unknown output", ("L5_S1.compression", "L5_S2.compression"), "matches no output"),
     ("unknown controller parameter", ('"offset.L1"', '"controller.eta_typo"'), "controller FMU has no variable"),
+    ("group in a grid", ("{ values = [-0.2, 0.2] }", '{ values = [-0.2, 0.2], group = "offsets" }'), "a grid has no groups"),
 ]
 
 

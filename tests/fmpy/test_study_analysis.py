@@ -22,7 +22,7 @@ from spine_fmpy.study import band, load_spec, samples  # noqa: E402
 from spine_fmpy.study.shipped import BAND, SENSITIVITY, STEADY, STUDIES  # noqa: E402
 
 
-@pytest.mark.parametrize("name,count", [(BAND, 5 * 3**5), (SENSITIVITY, 16 * (12 + 2)), (STEADY, 256 * (8 + 2))])
+@pytest.mark.parametrize("name,count", [(BAND, 5 * 3**5), (SENSITIVITY, 256 * (8 + 2)), (STEADY, 256 * (8 + 2))])
 def test_the_shipped_specs_validate_against_the_fmus(name, count):
     fmu_path("SpinePlant"), fmu_path("NeuroFuzzyController")
     spec = load_spec(STUDIES / f"{name}.toml", dist_dir())
@@ -39,6 +39,38 @@ def test_factor_ranges_scale_the_fmu_start_value():
     start = next(float(v.start) for v in read_model_description(str(fmu_path("SpinePlant"))).modelVariables
                  if v.name == "beam.EI")
     assert ei.bounds == (0.75 * start, 1.25 * start)
+
+
+def test_grouped_sobol_indices_of_a_known_function_are_found_with_narrow_intervals():
+    """The transient study's design (seven parameters and the five offsets as one group) on
+    y = 2·EI/EI₀ + Σ offsets, whose indices are known: Var(2·EI/EI₀) = 4·0.5²/12 = 1/12 (EI
+    uniform over ±25 %), Var(Σ offsets) = 5·0.4²/12 = 1/15, so S(EI) = 5/9, S(offsets) = 4/9, the
+    rest 0, additive (S1 = ST). The estimates must lie within their own 95 % intervals of these,
+    and the half-widths stay below 0.15: SALib's bootstrap gives 0.08-0.12 at the shipped n = 256
+    for indices near 0.5 (and 0 for the factors y does not depend on), so a design or grouping
+    that lost samples or mixed factors up fails here."""
+    from spine_fmpy.study import sensitivity
+
+    fmu_path("SpinePlant"), fmu_path("NeuroFuzzyController")
+    spec = load_spec(STUDIES / f"{SENSITIVITY}.toml", dist_dir())
+    assert spec.factors()[-1] == "target offsets" and len(spec.factors()) == 8
+    names = [p.name for p in spec.parameters]
+    ei = names.index("plant.beam.EI")
+    ei0 = sum(spec.parameters[ei].bounds) / 2.0
+    rows = []
+    for s in samples(spec):
+        offsets = sum(v for n, v in zip(names, s.values) if n.startswith("offset."))
+        y = 2.0 * s.values[ei] / ei0 + offsets
+        rows.append({"sample": s.index, "case": s.case, "status": "ok", **{o.name: y for o in spec.outputs}})
+    summary = sensitivity.analyse(spec, rows)
+    assert summary["members"]["target offsets"] == [f"offset.{n}" for n in NODES]
+    result = summary["cases"][0]["outputs"][spec.outputs[0].name]
+    expected = {"plant.beam.EI": 5 / 9, "target offsets": 4 / 9}
+    for i, factor in enumerate(summary["parameters"]):
+        for key in ("S1", "ST"):
+            value, half = result[key][i], result[f"{key}_conf"][i]
+            assert abs(value - expected.get(factor, 0.0)) <= half + 1e-3, (factor, key, value, half)
+            assert half < 0.15, (factor, key, half)
 
 
 def test_table3_control_columns_equal_the_rust_reference():

@@ -348,7 +348,32 @@ class _Plan:
         self.destination = destination
         self.pulls = pulls  # [(source index, [source value references])]
         self.references = references  # destination value references, in pull order
-        self.values: list[float] = []
+        self.values = (ctypes.c_double * len(references))()
+        """The values in transit, in `references` order: one buffer per run, refilled each step."""
+
+
+def _real_getter(fmu, references: list, into, offset: int):
+    """A call that reads the Reals `references` of `fmu` (an `FMU2Slave` or `_Fmi3Calls`) into
+    `into[offset:]`: the same fmi2GetReal / fmi3GetFloat64 call (and status check) as fmpy's
+    `getReal`, with its arrays built once instead of per step."""
+    count = len(references)
+    vrs = (ctypes.c_uint * count)(*references)
+    view = (ctypes.c_double * count).from_buffer(into, offset * ctypes.sizeof(ctypes.c_double))
+    if isinstance(fmu, _Fmi3Calls):
+        slave = fmu.slave
+        return lambda: slave.fmi3GetFloat64(slave.component, vrs, count, view, count)
+    return lambda: fmu.fmi2GetReal(fmu.component, vrs, count, view)
+
+
+def _real_setter(fmu, references: list, values):
+    """A call that sets the Reals `references` of `fmu` to `values` (a ctypes buffer): fmpy's
+    `setReal` call with its arrays built once."""
+    count = len(references)
+    vrs = (ctypes.c_uint * count)(*references)
+    if isinstance(fmu, _Fmi3Calls):
+        slave = fmu.slave
+        return lambda: slave.fmi3SetFloat64(slave.component, vrs, count, values, count)
+    return lambda: fmu.fmi2SetReal(fmu.component, vrs, count, values)
 
 
 def identical_name_connections(components: list[Component]) -> list[tuple[int, str, int, str]]:
@@ -497,22 +522,31 @@ class System:
                         row.append(float(component.fmu.getInteger([r])[0]))
             results.rows.append(row)
 
-        def pull(plan: _Plan) -> None:
-            values = []
+        getters, setters = {}, {}
+        for plan in plans:
+            offset, calls = 0, []
             for source, references in plan.pulls:
-                values += components[source].fmu.getReal(references)
-            plan.values = values
+                calls.append(_real_getter(components[source].fmu, references, plan.values, offset))
+                offset += len(references)
+            getters[plan.destination] = calls
+            setters[plan.destination] = _real_setter(components[plan.destination].fmu, plan.references, plan.values)
+
+        def pull(plan: _Plan) -> None:
+            for get in getters[plan.destination]:
+                get()
 
         def push(plan: _Plan) -> None:
-            components[plan.destination].fmu.setReal(plan.references, plan.values)
+            setters[plan.destination]()
 
         count = experiment.step_count()
+        start, h, stop = experiment.start, experiment.step, experiment.stop
+        points = [start + n * h for n in range(count)] + [stop]
         every = experiment.every()
         jacobi = experiment.algorithm == "jacobi"
         record(experiment.start)
         for n in range(count):
-            time = experiment.time(n)
-            step = experiment.time(n + 1) - time
+            time = points[n]
+            step = points[n + 1] - time
             current = None
             try:
                 if jacobi:
@@ -543,7 +577,7 @@ class System:
                 return results
             done = n + 1
             if done % every == 0 or done == count:
-                record(experiment.time(done))
+                record(points[done])
         for component in components:
             component.fmu.terminate()
         for name, variable in read_after:

@@ -1,8 +1,9 @@
 """Sobol' indices (SALib) of a study drawn with the sobol design: first-order S1 and total ST of
-each output with respect to each parameter, with SALib's bootstrap 95 % confidence intervals.
+each output with respect to each factor (a parameter, or a group of them), with SALib's bootstrap
+95 % confidence intervals.
 
-Saltelli's scheme evaluates the model in blocks of D + 2 rows (one base sample: A, B and the D
-mixed rows). A sample that did not complete (its FMU stopped the run) invalidates its block, so
+Saltelli's scheme evaluates the model in blocks of D + 2 rows for D factors (one base sample: A,
+B and the D mixed rows). A sample that did not complete (its FMU stopped the run) invalidates its block, so
 whole blocks with a failed sample are dropped and the indices are estimated from the remaining
 blocks; how many were dropped is reported beside the indices.
 """
@@ -27,10 +28,12 @@ def analyse(spec: Spec, rows: list[dict], seed: int = 0) -> dict:
     if spec.design.method != "sobol" or spec.design.second_order:
         raise ValueError("Sobol' indices need a sobol design without second order")
     problem = spec.problem()
-    block = problem["num_vars"] + 2
+    factors = spec.factors()
+    block = len(factors) + 2
     per_case = len(rows) // len(spec.cases)
-    out = {"parameters": problem["names"], "bounds": problem["bounds"], "dists": problem["dists"],
-           "base_samples": spec.design.n, "confidence": CONFIDENCE, "cases": []}
+    members = {f: [p.name for p in spec.parameters if p.factor == f] for f in factors}
+    out = {"parameters": factors, "members": members, "varied": problem["names"], "bounds": problem["bounds"],
+           "dists": problem["dists"], "base_samples": spec.design.n, "confidence": CONFIDENCE, "cases": []}
     for k, case in enumerate(spec.cases):
         case_rows = sorted((r for r in rows if r["case"] == case), key=lambda r: r["sample"])
         if len(case_rows) != per_case:
@@ -71,9 +74,12 @@ def markdown(summary: dict, labels: dict | None = None) -> str:
                 lines.append(f"**{title}**: constant ({result['constant']:.4g}) over the samples.\n")
                 continue
             lines.append(f"**{title}** (mean {result['mean']:.4g}, sd {result['std']:.3g}). {headline(summary, result)}\n")
-            lines += ["| parameter | S1 | ST |", "|---|---|---|"]
+            lines += ["| factor | S1 | ST |", "|---|---|---|"]
+            members = summary.get("members", {})
             for i, parameter in enumerate(summary["parameters"]):
-                lines.append(f"| {parameter} | {result['S1'][i]:.3f} ± {result['S1_conf'][i]:.3f} "
+                grouped = members.get(parameter, [parameter])
+                label = parameter if grouped == [parameter] else f"{parameter} ({', '.join(grouped)})"
+                lines.append(f"| {label} | {result['S1'][i]:.3f} ± {result['S1_conf'][i]:.3f} "
                              f"| {result['ST'][i]:.3f} ± {result['ST_conf'][i]:.3f} |")
             lines.append("")
     return "\n".join(lines)

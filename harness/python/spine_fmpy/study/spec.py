@@ -32,6 +32,7 @@ mm, N, s, ...):
     "offset.L1" = { bounds = [-0.2, 0.2], levels = 3, why = "the paper's < 0.2 mm" }  # grid: 3 values
     "plant.mass.vertebra" = { values = [0.03, 0.05] }        # grid: these values
     "plant.damping.rayleigh_alpha" = { factor = [0.5, 2.0] } # bounds: 0.5 and 2 × the FMU's start value
+    "offset.L2" = { bounds = [-0.2, 0.2], group = "offsets" } # sobol/morris: one factor with the others of its group
 
     [outputs]                          # name = series reduced over time
     compression = { of = "plant.segment.L5_S1.compression" }              # take = "end"
@@ -41,6 +42,10 @@ mm, N, s, ...):
 
 `offset.Lk` (mm) is added to the controller's `target.Lk.z` start value: the posture the loop holds
 (and, with method = "statics", the posture the static inverse holds).
+
+`group` (sobol and morris designs) makes the parameters that share it one factor of the design
+(SALib's groups): they are drawn together, and their indices are those of the group. A Saltelli
+design then has N·(G+2) runs for G factors.
 """
 
 from __future__ import annotations
@@ -101,6 +106,13 @@ class Parameter:
     """Added to every drawn value before it is set: the target's start value for offsets, else 0."""
     why: str = ""
     """The spec's reason for the range (reported with the results)."""
+    group: str | None = None
+    """The factor this parameter belongs to (SALib's group), or None: a factor of its own."""
+
+    @property
+    def factor(self) -> str:
+        """The name of the design factor this parameter is part of."""
+        return self.group if self.group is not None else self.name
 
     def setting(self, value: float) -> tuple[str, str, float]:
         """(instance, variable, value to set) for a drawn value."""
@@ -151,13 +163,21 @@ class Spec:
     """The controller's target Z start values (mm), by node."""
 
     def problem(self) -> dict:
-        """SALib's problem dict of the varied parameters."""
-        return {
+        """SALib's problem dict of the varied parameters (with `groups` when any parameter has
+        a group)."""
+        problem = {
             "num_vars": len(self.parameters),
             "names": [p.name for p in self.parameters],
             "bounds": [list(p.bounds) for p in self.parameters],
             "dists": [p.distribution for p in self.parameters],
         }
+        if any(p.group is not None for p in self.parameters):
+            problem["groups"] = [p.factor for p in self.parameters]
+        return problem
+
+    def factors(self) -> list[str]:
+        """The design's factors in first-appearance order: groups, and ungrouped parameters."""
+        return list(dict.fromkeys(p.factor for p in self.parameters))
 
     def fmu_digests(self) -> dict:
         """SHA-256 of each FMU file, by instance."""
@@ -330,10 +350,18 @@ def _parameters(table, variables: dict, targets: dict, design: Design, method: s
         what = f"[parameters] {name}"
         if not isinstance(entry, dict):
             fail(f"{what}: expected a table such as {{ bounds = [lo, hi] }}")
-        _only(entry, {"bounds", "factor", "distribution", "levels", "values", "why"}, what, fail)
+        _only(entry, {"bounds", "factor", "distribution", "levels", "values", "why", "group"}, what, fail)
         why = entry.get("why", "")
         if not isinstance(why, str):
             fail(f"{what}: why = {why!r}: expected a sentence saying why this range")
+        group = entry.get("group")
+        if group is not None:
+            if not isinstance(group, str) or not group.strip():
+                fail(f"{what}: group = {group!r}: expected the name of the factor it belongs to")
+            if design.method == "grid":
+                fail(f"{what}: a grid has no groups; `group` belongs to a sobol or morris design")
+            if group in table:
+                fail(f"{what}: group = {group!r} is also the name of a parameter; name the group otherwise")
         start = None
         if name.startswith(OFFSET_PREFIX):
             node = name[len(OFFSET_PREFIX):]
@@ -360,7 +388,8 @@ def _parameters(table, variables: dict, targets: dict, design: Design, method: s
             high = float(v.max) if v.max is not None else math.inf
         if "factor" in entry:
             entry = _factor_bounds(entry, start, what, fail)
-        parameters.append(replace(_draw(name, entry, instance, variable, kind, base, (low, high), design, fail), why=why))
+        drawn = _draw(name, entry, instance, variable, kind, base, (low, high), design, fail)
+        parameters.append(replace(drawn, why=why, group=group))
     return tuple(parameters)
 
 
