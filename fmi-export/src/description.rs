@@ -379,19 +379,29 @@ pub(crate) fn default_experiment_element(info: &ModelInfo) -> io::Result<BytesSt
     Ok(exp)
 }
 
-/// `<VendorAnnotations>` with the limits FMI 2.0 has no attribute for: the largest communication
-/// step (s) `fmi2DoStep` accepts.
-fn write_vendor_annotations(w: &mut XmlWriter, info: &ModelInfo) -> io::Result<()> {
-    w.write_event(Event::Start(BytesStart::new("VendorAnnotations")))?;
-    let mut tool = BytesStart::new("Tool");
-    tool.push_attribute(("name", "fmi-export"));
-    w.write_event(Event::Start(tool))?;
+/// The name under which the descriptions annotate what the standard has no attribute for: the
+/// FMI 2.0 `<Tool name>` and the FMI 3.0 `<Annotation type>`.
+pub(crate) const ANNOTATION_TOOL: &str = "fmi-export";
+
+/// `<StepSizeLimits maxCommunicationStepSize="...">`: the largest communication step (s) `DoStep`
+/// accepts, the content of the `fmi-export` annotation in both FMI versions.
+pub(crate) fn step_size_limits_element(info: &ModelInfo) -> io::Result<BytesStart<'static>> {
     let mut limits = BytesStart::new("StepSizeLimits");
     limits.push_attribute((
         "maxCommunicationStepSize",
         real(info.max_communication_step_size_s)?.as_str(),
     ));
-    w.write_event(Event::Empty(limits))?;
+    Ok(limits)
+}
+
+/// `<VendorAnnotations>` with the limits FMI 2.0 has no attribute for: the largest communication
+/// step (s) `fmi2DoStep` accepts.
+fn write_vendor_annotations(w: &mut XmlWriter, info: &ModelInfo) -> io::Result<()> {
+    w.write_event(Event::Start(BytesStart::new("VendorAnnotations")))?;
+    let mut tool = BytesStart::new("Tool");
+    tool.push_attribute(("name", ANNOTATION_TOOL));
+    w.write_event(Event::Start(tool))?;
+    w.write_event(Event::Empty(step_size_limits_element(info)?))?;
     w.write_event(Event::End(BytesEnd::new("Tool")))?;
     w.write_event(Event::End(BytesEnd::new("VendorAnnotations")))?;
     Ok(())

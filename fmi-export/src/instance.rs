@@ -207,8 +207,8 @@ impl<M: Model> Instance<M> {
         if step > h_max {
             return Err(ModelError::error(format!(
                 "communicationStepSize {step:e} s exceeds the largest communication step this FMU \
-                 supports, {h_max:e} s (modelDescription: VendorAnnotations, fmi-export, \
-                 maxCommunicationStepSize); split it into shorter steps"
+                 supports, {h_max:e} s (modelDescription: maxCommunicationStepSize of the \
+                 fmi-export annotation's StepSizeLimits); split it into shorter steps"
             )));
         }
         let time = self.adapter.time;

@@ -24,9 +24,11 @@ pub struct ModelInfo {
     pub default_experiment: DefaultExperiment,
     /// `canHandleVariableCommunicationStepSize`: true when `do_step` accepts any positive step.
     pub can_handle_variable_communication_step_size: bool,
-    /// The largest communication step (s) the model supports: `fmi2DoStep` refuses a longer one with
-    /// fmi2Error before the model sees it. FMI 2.0 has no attribute for it, so the modelDescription
-    /// states it in its `VendorAnnotations` (tool `fmi-export`, `maxCommunicationStepSize`).
+    /// The largest communication step (s) the model supports: `fmi2DoStep` and `fmi3DoStep` refuse a
+    /// longer one with an error before the model sees it. Neither standard has an attribute for it,
+    /// so the modelDescription states it as `<StepSizeLimits maxCommunicationStepSize>` in the
+    /// `fmi-export` annotation (FMI 2.0: `<VendorAnnotations><Tool name="fmi-export">`; FMI 3.0:
+    /// `<Annotations><Annotation type="fmi-export">`).
     pub max_communication_step_size_s: f64,
 }
 

@@ -338,3 +338,17 @@ fn the_declared_maximum_step_is_in_the_model_description() {
     assert!(xml.find("<DefaultExperiment").unwrap() < annotations);
     assert!(annotations < xml.find("<ModelVariables>").unwrap());
 }
+
+#[test]
+fn the_declared_maximum_step_is_in_the_fmi3_model_description_as_an_annotation() {
+    let d = Described::<Fragile>::try_new().unwrap();
+    let xml = d.model_description_xml3();
+    let annotations = "  <Annotations>\n    <Annotation type=\"fmi-export\">\n      \
+                       <StepSizeLimits maxCommunicationStepSize=\"10.0\"/>\n    </Annotation>\n  \
+                       </Annotations>\n</fmiModelDescription>\n";
+    assert!(
+        xml.ends_with(annotations),
+        "the fmi-export annotation must be the root's last child:\n{xml}"
+    );
+    assert!(!xml.contains("VendorAnnotations"), "{xml}");
+}

@@ -5,6 +5,7 @@ reason, restore saved states bit for bit in another process, and run in parallel
 from __future__ import annotations
 
 import ctypes
+import math
 import shutil
 import subprocess
 import sys
@@ -183,6 +184,45 @@ def test_the_fmi3_loop_gives_the_fmi2_results(controller):
     worst = max(abs(a - b) for r2, r3 in zip(two, three) for a, b in zip(r2, r3))
     assert worst <= 1e-9, f"FMI 3.0 and FMI 2.0 differ by {worst}"
     assert max(abs(a) for row in two for a in row[len(NODE_OUTPUTS):]) > 0.0, "the controller never acted"
+
+
+def declared_max_step_s(path) -> float:
+    """The largest communication step (s) the description at `path` declares: FMI 3.0's
+    `<Annotations><Annotation type="fmi-export"><StepSizeLimits>` or FMI 2.0's
+    `<VendorAnnotations><Tool name="fmi-export"><StepSizeLimits>`."""
+    with zipfile.ZipFile(path) as archive:
+        root = ET.fromstring(archive.read("modelDescription.xml"))
+    where = {"3.0": "Annotations/Annotation[@type='fmi-export']", "2.0": "VendorAnnotations/Tool[@name='fmi-export']"}
+    limits = root.findall(f"{where[root.get('fmiVersion')]}/StepSizeLimits")
+    assert len(limits) == 1, f"{path}: {len(limits)} StepSizeLimits"
+    return float(limits[0].get("maxCommunicationStepSize"))
+
+
+# A step of the plant's maximum (100 s of the spine) is too long to run in a test; its refusal just
+# above the maximum is checked, as for the others.
+RUNS_A_MAXIMUM_STEP = {"NeuroFuzzyController", "PidController", "TransportDelay"}
+
+
+def test_the_declared_maximum_step_is_the_one_fmi3_do_step_enforces(fmi3_id):
+    h_max = declared_max_step_s(fmu3_path(fmi3_id))
+    assert h_max == declared_max_step_s(fmu_path(fmi3_id)), "FMI 3.0 and FMI 2.0 declare the same limit"
+    messages = []
+    fmu = Loaded(fmu3_path(fmi3_id), 3)
+    fmu.start(logMessage=logged(messages))
+    try:
+        with pytest.raises(FMICallException):
+            fmu.step(0.0, math.nextafter(h_max, math.inf))
+        assert any(status == 3 and "largest communication step" in m for status, m in messages), messages
+    finally:
+        fmu.fmu.freeInstance()
+        shutil.rmtree(fmu.dir, ignore_errors=True)
+    if fmi3_id in RUNS_A_MAXIMUM_STEP:
+        fmu = Loaded(fmu3_path(fmi3_id), 3)
+        fmu.start()
+        try:
+            fmu.step(0.0, h_max)
+        finally:
+            fmu.close()
 
 
 @pytest.mark.parametrize("delay_steps, lag", [(5, 4), (3.4, 3)])

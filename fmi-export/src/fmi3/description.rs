@@ -4,8 +4,8 @@
 //! that FMI 3.0 requires (value reference [`time_value_reference`]: the first after the table).
 
 use crate::description::{
-    XmlWriter, default_experiment_element, real, start_value, units_used, write_log_categories,
-    write_unit_definitions,
+    ANNOTATION_TOOL, XmlWriter, default_experiment_element, real, start_value,
+    step_size_limits_element, units_used, write_log_categories, write_unit_definitions,
 };
 use crate::model::ModelInfo;
 use crate::variables::{Causality, Initial, Kind, Variable};
@@ -43,6 +43,7 @@ pub(crate) fn write_xml<M>(
     w.write_event(Event::Empty(default_experiment_element(info)?))?;
     write_model_variables(&mut w, variables, defaults)?;
     write_model_structure(&mut w, variables, direct_inputs)?;
+    write_annotations(&mut w, info)?;
     w.write_event(Event::End(BytesEnd::new("fmiModelDescription")))?;
     let mut text = String::from_utf8(w.into_inner())
         .map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))?;
@@ -99,6 +100,19 @@ fn co_simulation_element(info: &ModelInfo) -> BytesStart<'_> {
         cs.push_attribute((k, v));
     }
     cs
+}
+
+/// `<Annotations>`, the last child of the root, with the limits FMI 3.0 has no attribute for: the
+/// largest communication step (s) `fmi3DoStep` accepts, as in the FMI 2.0 `<VendorAnnotations>`.
+fn write_annotations(w: &mut XmlWriter, info: &ModelInfo) -> io::Result<()> {
+    w.write_event(Event::Start(BytesStart::new("Annotations")))?;
+    let mut annotation = BytesStart::new("Annotation");
+    annotation.push_attribute(("type", ANNOTATION_TOOL));
+    w.write_event(Event::Start(annotation))?;
+    w.write_event(Event::Empty(step_size_limits_element(info)?))?;
+    w.write_event(Event::End(BytesEnd::new("Annotation")))?;
+    w.write_event(Event::End(BytesEnd::new("Annotations")))?;
+    Ok(())
 }
 
 /// The FMI 3.0 element name of a variable's type.

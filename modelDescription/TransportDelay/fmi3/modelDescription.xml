@@ -71,4 +71,9 @@
     <InitialUnknown valueReference="29" dependencies="0 1 2 3 4 5 6 7 8 9 10" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="30" dependencies="0 1 2 3 4 5 6 7 8 9 10" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
   </ModelStructure>
+  <Annotations>
+    <Annotation type="fmi-export">
+      <StepSizeLimits maxCommunicationStepSize="10.0"/>
+    </Annotation>
+  </Annotations>
 </fmiModelDescription>
