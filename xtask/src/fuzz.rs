@@ -1,6 +1,7 @@
 //! `cargo xtask fuzz --sequences N [--seed S] [--jobs J] [--time-limit-s T]`: packages the FMUs
 //! (dist), builds the fuzzer (package fmi-fuzz) in release, and runs a campaign of N sequences
-//! over every packaged FMU, with a progress bar on a terminal. The report (counts, and the seed and
+//! over every packaged FMU, FMI 2.0 (`dist/<id>.fmu`) and FMI 3.0 (`dist/fmi3/<id>.fmu`), with a
+//! progress bar on a terminal. The report (counts, and the seed and
 //! call list of every finding) goes to `target/fuzz/findings.json`; a finding makes it fail.
 
 use anyhow::{Context, Result, bail, ensure};
@@ -59,6 +60,10 @@ pub fn run(args: &[&str]) -> Result<()> {
     for fmu in FMUS {
         fuzz.arg("--fmu")
             .arg(dist::dist_dir().join(format!("{}.fmu", fmu.id)));
+    }
+    for fmu in FMUS.iter().filter(|fmu| fmu.fmi3.is_some()) {
+        fuzz.arg("--fmu")
+            .arg(dist::dist3_dir().join(format!("{}.fmu", fmu.id)));
     }
     let status = process::status(&mut fuzz)?;
     if !status.success() {

@@ -32,8 +32,9 @@ commands:
                     it when missing)
   fuzz --sequences N [--seed S] [--jobs J] [--time-limit-s T]
                     dist + release fmi-fuzz, then N fuzzed FMI call sequences over every packaged
-                    FMU, each batch in a child process; writes target/fuzz/findings.json and fails
-                    on any finding (crash, hang, NaN after fmi2OK, an illegal call accepted)
+                    FMU, FMI 2.0 and 3.0, each batch in a child process; writes
+                    target/fuzz/findings.json and fails on any finding (crash, hang, NaN after OK,
+                    an illegal call accepted)
   study [--quick]   the shipped parameter studies on Dask (Table 3 band, Sobol' sensitivity) into
                     results/studies/ (--quick: shrunken, into target/studies-quick/)
   help              this text";

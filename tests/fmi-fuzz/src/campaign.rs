@@ -55,7 +55,7 @@ pub struct Config {
 /// What went wrong in one sequence.
 #[derive(Clone, Debug, Serialize)]
 pub struct Finding {
-    /// Model identifier.
+    /// The FMU's label: its model identifier, prefixed `fmi3/` for FMI 3.0.
     pub fmu: String,
     /// The archive.
     pub archive: PathBuf,
@@ -78,7 +78,7 @@ pub struct Finding {
 /// The counts of one FMU.
 #[derive(Clone, Debug, Default, Serialize)]
 pub struct Counts {
-    /// Model identifier.
+    /// The FMU's label: its model identifier, prefixed `fmi3/` for FMI 3.0.
     pub fmu: String,
     /// Sequences run.
     pub sequences: u64,
@@ -118,13 +118,16 @@ struct Described {
 
 impl Described {
     fn generator(&self) -> Generator<'_> {
-        Generator::new(&self.layout, self.declared.step_s, self.declared.max_step_s)
+        Generator::new(&self.layout, &self.declared)
+    }
+
+    /// The FMU's name in the campaign (see [`target::label`]).
+    fn label(&self) -> String {
+        target::label(&self.layout, &self.declared)
     }
 
     fn calls(&self, seed: u64, index: u64, keep: Option<&[usize]>) -> Vec<String> {
-        let ops = self
-            .generator()
-            .sequence(seed, &self.layout.model_identifier, index);
+        let ops = self.generator().sequence(seed, &self.label(), index);
         select(&ops, keep).iter().map(Op::to_string).collect()
     }
 }
@@ -177,7 +180,7 @@ pub fn run(config: &Config) -> Result<Report> {
     let mut counts = Vec::new();
     let mut findings = Vec::new();
     for d in &described {
-        let id = d.layout.model_identifier.clone();
+        let id = d.label();
         bar.set_message(id.clone());
         let fmu_started = Instant::now();
         let (c, f) = run_fmu(config, &exe, d, &bar)?;
@@ -279,11 +282,11 @@ fn run_fmu(
                         bar.suspend(|| {
                             eprintln!(
                                 "fmi-fuzz: {} sequence {index}: {kind}: {what}",
-                                d.layout.model_identifier
+                                d.label()
                             )
                         });
                         r.1.push(Finding {
-                            fmu: d.layout.model_identifier.clone(),
+                            fmu: d.label(),
                             archive: d.archive.clone(),
                             seed: config.seed,
                             sequence: index,
@@ -526,7 +529,7 @@ const SHRINK_REPLAYS: usize = 150;
 fn shrink(config: &Config, exe: &Path, d: &Described, finding: &Finding) -> Option<Vec<String>> {
     let ops = d
         .generator()
-        .sequence(config.seed, &d.layout.model_identifier, finding.sequence);
+        .sequence(config.seed, &d.label(), finding.sequence);
     let last = finding
         .op
         .unwrap_or(ops.len().saturating_sub(1))
@@ -599,11 +602,8 @@ pub fn worker(
     keep: Option<&[usize]>,
 ) -> Result<()> {
     let target = target::Target::open(archive)?;
-    let generator = Generator::new(
-        &target.fmu.layout,
-        target.declared.step_s,
-        target.declared.max_step_s,
-    );
+    let generator = Generator::new(&target.layout, &target.declared);
+    let label = target.label();
     let inject = std::env::var(INJECT).ok();
     let mut out = std::io::stdout().lock();
     for index in first..end {
@@ -616,8 +616,8 @@ pub fn worker(
             }
             _ => {}
         }
-        let ops = select(&generator.sequence(seed, target.id(), index), keep);
-        match crate::fmi2::run(&target, &ops) {
+        let ops = select(&generator.sequence(seed, &label, index), keep);
+        match crate::driver::run(&target, &ops) {
             Ok(stats) => {
                 let [ok, warning, discard, error] = stats.statuses;
                 writeln!(

@@ -2,13 +2,18 @@
 //! reproduced from those three. It predicts each instance's state as if every call succeeded and
 //! mostly picks a call that state allows, with values mostly near what the FMU declares, so that
 //! sequences reach deep states (initialised, stepped, saved and restored); the rest are illegal
-//! calls, extreme and non-finite values, bad handles and corrupted buffers.
+//! calls, extreme and non-finite values, bad handles and corrupted buffers. The sequences of an
+//! FMI 3.0 FMU are made by the same rules; where FMI 3.0 has other functions (no status queries
+//! but variable dependencies, other unsupported functions, its own ways to instantiate wrongly) the
+//! generator draws from that version's list with the same random numbers, so an FMI 2.0 sequence
+//! is the same as before FMI 3.0 was fuzzed.
 
 use crate::ops::{
-    BufferSize, Corruption, Instantiation, NullArray, Op, StateRef, StatusFunction, StepTime,
-    Unsupported,
+    BufferSize, Corruption, DependencyCount, Instantiation, NullArray, Op, StateRef,
+    StatusFunction, StepTime, Unsupported,
 };
 use crate::rng::Rng;
+use crate::target::{Declared, Version};
 use fmi_export::Causality;
 use fmi_export::variables::ScalarType;
 use fmi_testkit::layout::{Layout, Variable};
@@ -39,9 +44,12 @@ const EXTREMES: [f64; 16] = [
     1e-12,
 ];
 
-/// What the generator knows of the FMU: its variables and the step sizes it declares.
+/// What the generator knows of the FMU: its variables, FMI version and the step sizes it declares.
 pub struct Generator<'a> {
     layout: &'a Layout,
+    version: Version,
+    /// FMI 3.0's independent variable `time`, which may be read but not set.
+    time_vr: Option<u32>,
     /// The default communication step, s.
     step_s: f64,
     /// The largest communication step the FMU declares, s.
@@ -64,14 +72,15 @@ enum Predicted {
 }
 
 impl<'a> Generator<'a> {
-    /// A generator for the FMU with `layout`, default step `step_s` (s) and declared largest step
-    /// `max_step_s` (s).
-    pub fn new(layout: &'a Layout, step_s: f64, max_step_s: Option<f64>) -> Generator<'a> {
+    /// A generator for the FMU with `layout` and `declared` version, time variable and steps.
+    pub fn new(layout: &'a Layout, declared: &Declared) -> Generator<'a> {
         let select = |c: Causality| layout.select(c, ScalarType::Real);
         Generator {
             layout,
-            step_s,
-            max_step_s,
+            version: declared.version,
+            time_vr: declared.time_vr,
+            step_s: declared.step_s,
+            max_step_s: declared.max_step_s,
             real_inputs: select(Causality::Input),
             real_parameters: select(Causality::Parameter),
             real_outputs: layout.real_outputs(),
@@ -183,7 +192,7 @@ impl<'a> Generator<'a> {
                     size: BufferSize::Exact,
                 },
                 6 => self.deserialize(rng, slot),
-                7 => self.status(rng, slot),
+                7 => self.query(rng, slot),
                 8 => Op::Terminate { slot },
                 9 => Op::Reset { slot },
                 _ => Op::FreeFmuState {
@@ -200,7 +209,7 @@ impl<'a> Generator<'a> {
                     },
                     2 => self.get_real(rng, slot),
                     3 => Op::FreeInstance { slot },
-                    _ => self.status(rng, slot),
+                    _ => self.query(rng, slot),
                 }
             }
         }
@@ -211,17 +220,32 @@ impl<'a> Generator<'a> {
         match rng.below(24) {
             0 => Op::Instantiate {
                 slot,
-                how: *rng.pick(&[
-                    Instantiation::Correct,
-                    Instantiation::LoggingOn,
-                    Instantiation::NoResources,
-                    Instantiation::ForeignResources,
-                    Instantiation::WrongGuid,
-                    Instantiation::ModelExchange,
-                    Instantiation::NullCallbacks,
-                    Instantiation::NullName,
-                    Instantiation::NullGuid,
-                ]),
+                how: *rng.pick(self.pick(
+                    &[
+                        Instantiation::Correct,
+                        Instantiation::LoggingOn,
+                        Instantiation::NoResources,
+                        Instantiation::ForeignResources,
+                        Instantiation::WrongGuid,
+                        Instantiation::ModelExchange,
+                        Instantiation::NullCallbacks,
+                        Instantiation::NullName,
+                        Instantiation::NullGuid,
+                    ],
+                    &[
+                        Instantiation::Correct,
+                        Instantiation::LoggingOn,
+                        Instantiation::NoResources,
+                        Instantiation::ForeignResources,
+                        Instantiation::WrongGuid,
+                        Instantiation::ModelExchange,
+                        Instantiation::NullCallbacks,
+                        Instantiation::NullName,
+                        Instantiation::NullGuid,
+                        Instantiation::EventMode,
+                        Instantiation::ScheduledExecution,
+                    ],
+                )),
             },
             1 => Op::FreeInstance { slot },
             2 => Op::SetupExperiment {
@@ -251,9 +275,8 @@ impl<'a> Generator<'a> {
                     _ => Op::GetString { slot, vr },
                 }
             }
-            11 => Op::NullArray {
-                slot,
-                call: *rng.pick(&[
+            11 => {
+                const BOTH: [NullArray; 8] = [
                     NullArray::GetRealReferences,
                     NullArray::GetRealValues,
                     NullArray::SetRealValues,
@@ -262,8 +285,14 @@ impl<'a> Generator<'a> {
                     NullArray::GetStringValues,
                     NullArray::GetFmuState,
                     NullArray::SerializedSize,
-                ]),
-            },
+                ];
+                let mut fmi3 = BOTH.to_vec();
+                fmi3.extend([NullArray::StepFlags, NullArray::DependencyCount]);
+                Op::NullArray {
+                    slot,
+                    call: *rng.pick(self.pick(&BOTH, &fmi3)),
+                }
+            }
             12 | 13 => self.step(rng, slot, false),
             14 => Op::GetFmuState {
                 slot,
@@ -288,7 +317,7 @@ impl<'a> Generator<'a> {
                 ]),
             },
             18 | 19 => self.deserialize(rng, slot),
-            20 => self.status(rng, slot),
+            20 => self.query(rng, slot),
             21 => Op::SetDebugLogging {
                 slot,
                 on: rng.chance(0.5),
@@ -307,13 +336,33 @@ impl<'a> Generator<'a> {
             },
             _ => Op::Unsupported {
                 slot,
-                function: *rng.pick(&[
-                    Unsupported::DirectionalDerivative,
-                    Unsupported::SetInputDerivatives,
-                    Unsupported::GetOutputDerivatives,
-                    Unsupported::CancelStep,
-                ]),
+                function: *rng.pick(self.pick(
+                    &[
+                        Unsupported::DirectionalDerivative,
+                        Unsupported::SetInputDerivatives,
+                        Unsupported::GetOutputDerivatives,
+                        Unsupported::CancelStep,
+                    ],
+                    &[
+                        Unsupported::DirectionalDerivative,
+                        Unsupported::GetOutputDerivatives,
+                        Unsupported::EnterEventMode,
+                        Unsupported::EnterConfigurationMode,
+                        Unsupported::UpdateDiscreteStates,
+                        Unsupported::AdjointDerivative,
+                        Unsupported::GetFloat32,
+                        Unsupported::GetClock,
+                    ],
+                )),
             },
+        }
+    }
+
+    /// `fmi2`'s choices or `fmi3`'s, by the FMU's version.
+    fn pick<'b, T>(&self, fmi2: &'b [T], fmi3: &'b [T]) -> &'b [T] {
+        match self.version {
+            Version::Fmi2 => fmi2,
+            Version::Fmi3 => fmi3,
         }
     }
 
@@ -469,8 +518,13 @@ impl<'a> Generator<'a> {
         }
     }
 
-    /// A value reference: mostly one the FMU has, sometimes one it has not.
+    /// A value reference: mostly one the FMU has, sometimes one it has not (or FMI 3.0's `time`).
     fn any_vr(&self, rng: &mut Rng) -> u32 {
+        if let Some(time) = self.time_vr
+            && rng.chance(0.05)
+        {
+            return time;
+        }
         let n = self.layout.variables.len();
         match rng.weighted(&[85, 10, 5]) {
             0 => self.layout.variables[rng.below(n)].vr,
@@ -550,7 +604,21 @@ impl<'a> Generator<'a> {
         }
     }
 
-    fn status(&self, rng: &mut Rng, slot: usize) -> Op {
+    /// A query of the instance: a status (FMI 2.0) or a variable's dependencies (FMI 3.0).
+    fn query(&self, rng: &mut Rng, slot: usize) -> Op {
+        if self.version == Version::Fmi3 {
+            let vr = if self.real_outputs.is_empty() || rng.chance(0.2) {
+                self.any_vr(rng)
+            } else {
+                *rng.pick(&self.real_outputs)
+            };
+            let count = match rng.weighted(&[40, 50, 10]) {
+                0 => DependencyCount::Number,
+                1 => DependencyCount::Exact,
+                _ => DependencyCount::OneMore,
+            };
+            return Op::VariableDependencies { slot, vr, count };
+        }
         Op::GetStatus {
             slot,
             function: *rng.pick(&[
@@ -582,7 +650,12 @@ fn predict(state: Predicted, op: &Op) -> Predicted {
         Op::Terminate { .. } if state == Stepping => Terminated,
         Op::Reset { .. } if state != Empty => Instantiated,
         Op::SetFmuState { .. } | Op::DeSerializeFmuState { .. } => state,
-        Op::NullArray { .. } | Op::Unsupported { .. } if state != Empty => Failed,
+        Op::NullArray { .. }
+        | Op::Unsupported { .. }
+        | Op::VariableDependencies {
+            count: DependencyCount::OneMore,
+            ..
+        } if state != Empty => Failed,
         _ if state == Empty => Empty,
         _ => state,
     }

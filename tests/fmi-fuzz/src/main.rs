@@ -13,7 +13,7 @@ use std::time::Duration;
 #[derive(Parser)]
 #[command(
     name = "fmi-fuzz",
-    about = "Fuzz FMI 2.0 call sequences over FMU archives"
+    about = "Fuzz FMI 2.0 and FMI 3.0 call sequences over FMU archives"
 )]
 struct Cli {
     #[command(subcommand)]

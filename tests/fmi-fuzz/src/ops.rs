@@ -1,12 +1,13 @@
 //! One call of a fuzzed sequence, independent of what the FMU answers: concrete value references and
 //! values, instances by slot, FMU states and serialised buffers by the order in which the sequence
 //! obtained them. A sequence is a `Vec<Op>`, regenerated from its seed (see [`crate::generate`]); it
-//! prints as the call list of a finding. The FMI 2.0 driver ([`crate::fmi2`]) executes it; a driver
-//! for another FMI version maps the same operations to its functions.
+//! prints as the call list of a finding. The driver ([`crate::driver`]) executes it through the
+//! functions of the FMU's FMI version ([`crate::fmi2`], [`crate::fmi3`]); the few operations one
+//! version has no function for are generated only for the other.
 
 use std::fmt;
 
-/// How `fmi2Instantiate` is called.
+/// How the FMU is instantiated (`fmi2Instantiate`, `fmi3InstantiateCoSimulation`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Instantiation {
     /// As a correct importer does.
@@ -25,8 +26,12 @@ pub enum Instantiation {
     NullCallbacks,
     /// NULL instance name: must give NULL.
     NullName,
-    /// NULL GUID: must give NULL.
+    /// NULL GUID (instantiationToken): must give NULL.
     NullGuid,
+    /// FMI 3.0 only: `eventModeUsed = true`, which an FMU without event mode must refuse (NULL).
+    EventMode,
+    /// FMI 3.0 only: `fmi3InstantiateScheduledExecution`: must give NULL (co-simulation only).
+    ScheduledExecution,
 }
 
 /// The communication point a `fmi2DoStep` passes.
@@ -125,6 +130,10 @@ pub enum NullArray {
     GetFmuState,
     /// `fmi2SerializedFMUstateSize` with a NULL `size*` (of the first obtained state).
     SerializedSize,
+    /// FMI 3.0 only: `fmi3DoStep` with NULL output flags (`terminateSimulation` and the others).
+    StepFlags,
+    /// FMI 3.0 only: `fmi3GetNumberOfVariableDependencies` with a NULL `nDependencies*`.
+    DependencyCount,
 }
 
 /// A function the FMUs declare they do not provide, or cannot be in the state to accept.
@@ -138,6 +147,29 @@ pub enum Unsupported {
     GetOutputDerivatives,
     /// `fmi2CancelStep` (no asynchronous step is ever in progress).
     CancelStep,
+    /// FMI 3.0 only: `fmi3EnterEventMode` (no event mode).
+    EnterEventMode,
+    /// FMI 3.0 only: `fmi3EnterConfigurationMode` (no structural parameters).
+    EnterConfigurationMode,
+    /// FMI 3.0 only: `fmi3UpdateDiscreteStates` (no event mode).
+    UpdateDiscreteStates,
+    /// FMI 3.0 only: `fmi3GetAdjointDerivative` of the first output by the first input.
+    AdjointDerivative,
+    /// FMI 3.0 only: `fmi3GetFloat32` of the first variable (the FMUs have no Float32 variable).
+    GetFloat32,
+    /// FMI 3.0 only: `fmi3GetClock` of the first variable (the FMUs have no clock).
+    GetClock,
+}
+
+/// How many dependencies `fmi3GetVariableDependencies` is asked for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DependencyCount {
+    /// Only `fmi3GetNumberOfVariableDependencies`.
+    Number,
+    /// That number, then `fmi3GetVariableDependencies` with it.
+    Exact,
+    /// That number plus one: must be refused.
+    OneMore,
 }
 
 /// One operation of a sequence, on the instance in `slot`.
@@ -153,6 +185,8 @@ pub enum Op {
     FreeInstance {
         slot: usize,
     },
+    /// `fmi2SetupExperiment`; for FMI 3.0, which has no such function, the experiment the next
+    /// `fmi3EnterInitializationMode` of the instance passes.
     SetupExperiment {
         slot: usize,
         tolerance: Option<f64>,
@@ -259,6 +293,12 @@ pub enum Op {
         slot: usize,
         function: Unsupported,
     },
+    /// FMI 3.0 only: the dependencies of the variable `vr` (which must be an output).
+    VariableDependencies {
+        slot: usize,
+        vr: u32,
+        count: DependencyCount,
+    },
 }
 
 impl Op {
@@ -289,7 +329,8 @@ impl Op {
             | Op::DeSerializeFmuState { slot, .. }
             | Op::GetStatus { slot, .. }
             | Op::SetDebugLogging { slot, .. }
-            | Op::Unsupported { slot, .. } => *slot,
+            | Op::Unsupported { slot, .. }
+            | Op::VariableDependencies { slot, .. } => *slot,
         }
     }
 }

@@ -1,5 +1,6 @@
-//! The fuzzer as `cargo xtask test` runs it: a fixed number of sequences over every packaged FMU
-//! (count-based, so the run is the same on every machine), which must find nothing; and the
+//! The fuzzer as `cargo xtask test` runs it: a fixed number of sequences over every packaged FMU,
+//! FMI 2.0 and FMI 3.0 (count-based, so the run is the same on every machine), which must find
+//! nothing; and the
 //! fuzzer's own detectors: an injected crash and an injected hang in a worker are reported as
 //! findings with their sequence number and call list, and the campaign goes on after them.
 
@@ -7,10 +8,34 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use test_support::dist::{self, SHIPPED_FMUS};
 
-/// Sequences per FMU in the suite: 15 000 sequences, about 330 000 calls; the test binary took
-/// 22-40 s on this project's shared 2-core machine at loads of 7-15 (most of it the plant's
-/// sequences), a few seconds on a quiet one. `cargo xtask fuzz` runs long campaigns.
+/// Sequences per FMI 2.0 FMU in the suite: 20 000 sequences over the four FMUs, 448 000 calls;
+/// the campaign took 8.8 s on this project's shared 2-core machine at a load of 15 (most of it the
+/// plant's sequences). `cargo xtask fuzz` runs long campaigns.
 const SEQUENCES_PER_FMU: u64 = 5000;
+
+/// Sequences per FMI 3.0 FMU in the suite: fewer, as the generator, the checks and the models are
+/// the FMI 2.0 ones and only the layer of the FMI 3.0 functions is new: 8 000 sequences over the
+/// four FMUs, 180 000 calls, 2.6 s at the same load.
+const SEQUENCES_PER_FMU3: u64 = 2000;
+
+/// The FMI 3.0 archives `dist/manifest.json` lists (its `fmi3` entries), or `None` when dist has
+/// not run (a skip or a failure, as `test_support::require` says).
+fn fmi3_archives() -> Option<Vec<PathBuf>> {
+    dist::manifest()?;
+    let path = dist::dist_dir().join("manifest.json");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&path).expect("the manifest was read"))
+            .expect("the manifest is JSON");
+    let entries = json["fmi3"]
+        .as_array()
+        .unwrap_or_else(|| panic!("{} has no \"fmi3\" list", path.display()));
+    Some(
+        entries
+            .iter()
+            .map(|e| dist::dist_dir().join(e["file"].as_str().expect("an fmi3 entry's file")))
+            .collect(),
+    )
+}
 
 fn fuzz(fmus: &[PathBuf], sequences: u64, report: &Path, extra: &[&str]) -> Command {
     let mut command = Command::new(env!("CARGO_BIN_EXE_fmi-fuzz"));
@@ -33,18 +58,11 @@ fn report(path: &Path) -> serde_json::Value {
     serde_json::from_str(&text).expect("the report is JSON")
 }
 
-#[test]
-fn a_fixed_number_of_sequences_over_every_packaged_fmu_finds_nothing() {
-    let Some(fmus) = SHIPPED_FMUS
-        .iter()
-        .map(|id| dist::fmu(id))
-        .collect::<Option<Vec<_>>>()
-    else {
-        return;
-    };
+/// Runs `sequences` per FMU over `fmus`, which must find nothing, and checks the counts.
+fn campaign_finds_nothing(fmus: &[PathBuf], sequences: u64, labels: &[String]) {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("findings.json");
-    let out = fuzz(&fmus, SEQUENCES_PER_FMU, &path, &[]).output().unwrap();
+    let out = fuzz(fmus, sequences, &path, &[]).output().unwrap();
     let stdout = String::from_utf8_lossy(&out.stdout);
     println!("{stdout}");
     let report = report(&path);
@@ -56,14 +74,43 @@ fn a_fixed_number_of_sequences_over_every_packaged_fmu_finds_nothing() {
         serde_json::to_string_pretty(&report["findings"]).unwrap()
     );
     let counts = report["counts"].as_array().unwrap();
-    assert_eq!(counts.len(), SHIPPED_FMUS.len());
+    let names: Vec<&str> = counts.iter().map(|c| c["fmu"].as_str().unwrap()).collect();
+    assert_eq!(names, labels, "{counts:?}");
     for c in counts {
-        assert_eq!(c["sequences"], SEQUENCES_PER_FMU, "{c}");
+        assert_eq!(c["sequences"], sequences, "{c}");
+        assert!(c["operations"].as_u64().unwrap() > sequences * 5, "{c}");
+        // The sequences reach Step Mode: a fuzzer that never stepped would test little.
         assert!(
-            c["operations"].as_u64().unwrap() > SEQUENCES_PER_FMU * 5,
+            c["successful_steps"].as_u64().unwrap() > sequences / 10,
             "{c}"
         );
     }
+}
+
+#[test]
+fn a_fixed_number_of_sequences_over_every_packaged_fmi2_fmu_finds_nothing() {
+    let Some(fmus) = SHIPPED_FMUS
+        .iter()
+        .map(|id| dist::fmu(id))
+        .collect::<Option<Vec<_>>>()
+    else {
+        return;
+    };
+    let labels: Vec<String> = SHIPPED_FMUS.iter().map(|id| id.to_string()).collect();
+    campaign_finds_nothing(&fmus, SEQUENCES_PER_FMU, &labels);
+}
+
+#[test]
+fn a_fixed_number_of_sequences_over_every_packaged_fmi3_fmu_finds_nothing() {
+    let Some(fmus) = fmi3_archives() else {
+        return;
+    };
+    assert!(!fmus.is_empty(), "dist packages no FMI 3.0 FMU");
+    let labels: Vec<String> = fmus
+        .iter()
+        .map(|p| format!("fmi3/{}", p.file_stem().unwrap().to_string_lossy()))
+        .collect();
+    campaign_finds_nothing(&fmus, SEQUENCES_PER_FMU3, &labels);
 }
 
 #[test]
@@ -97,4 +144,28 @@ fn an_injected_crash_and_hang_are_findings_with_their_call_lists_and_the_campaig
         // Every sequence but the injected one ran to the end.
         assert!(report["counts"][0]["operations"].as_u64().unwrap() > 0);
     }
+}
+
+/// The FMI 3.0 driver's detectors on an FMU that does not hold: the workspace's FMI 3.0 toy
+/// (`test_support`'s `toy_fmu3.c`, the master's test double, which checks no state or argument) is
+/// reported, with the violations' call lists.
+#[test]
+fn the_fmi3_driver_reports_an_fmu_that_accepts_what_it_must_refuse() {
+    let fmu = test_support::toy3_fmu("fuzz_toy3", "toy3", &test_support::ToyUnits::default());
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("findings.json");
+    let out = fuzz(std::slice::from_ref(&fmu), 12, &path, &[])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1), "{out:?}");
+    let report = report(&path);
+    let findings = report["findings"].as_array().unwrap();
+    for f in findings {
+        assert_eq!(f["fmu"], "fmi3/toy3", "{f}");
+        assert!(!f["calls"].as_array().unwrap().is_empty(), "{f}");
+    }
+    assert!(
+        findings.iter().any(|f| f["kind"] == "violation"),
+        "no violation among {findings:?}"
+    );
 }
