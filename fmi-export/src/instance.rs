@@ -6,7 +6,7 @@ use crate::description::Described;
 use crate::fmu_state::{self, AdapterState, Snapshot};
 use crate::lifecycle::{Call, Lifecycle};
 use crate::logging::Logger;
-use crate::model::{Context, Experiment, Model, ModelError};
+use crate::model::{Context, Experiment, Finiteness, Model, ModelError};
 use crate::status::Status;
 use crate::variables::{Causality, Kind, ScalarType, Variable};
 use std::collections::HashSet;
@@ -179,9 +179,14 @@ impl<M: Model> Instance<M> {
         let mut ctx = Context::new(&self.logger);
         match self.model.do_step(current, step, &mut ctx) {
             Ok(()) => {
-                self.check_outputs_finite(|| {
-                    format!("after the step from t = {current} s by {step} s")
-                })?;
+                let when = || format!("after the step from t = {current} s by {step} s");
+                match self.model.finiteness_after_step() {
+                    Finiteness::Vouched => {}
+                    Finiteness::NotFinite { quantity, value } => {
+                        return Err(non_finite_state(&quantity, value, &when()));
+                    }
+                    Finiteness::Unchecked => self.check_outputs_finite(when)?,
+                }
                 self.adapter.time = current + step;
                 self.adapter.last_successful_time = self.adapter.time;
                 Ok(ctx.status())
@@ -225,7 +230,8 @@ impl<M: Model> Instance<M> {
 
     /// An output that is not a finite number is an error, never a value: the first such Real output
     /// of the model as it is now, named, with `when` saying at which point it was found (built only
-    /// then: the check runs after every step, which allocates nothing).
+    /// then: the check runs after every step of a model that does not vouch for its state, which
+    /// allocates nothing).
     fn check_outputs_finite(&self, when: impl FnOnce() -> String) -> Result<(), ModelError> {
         for v in &self.description.variables {
             if v.causality != Causality::Output {
@@ -541,6 +547,14 @@ fn non_finite(name: &str, value: f64, when: &str) -> ModelError {
         "\"{name}\" would be {value} {when}: a value that is not a finite number is an \
          error, never a value (the instance is in the error state; restore a saved FMU state or \
          reset it)"
+    ))
+}
+
+fn non_finite_state(quantity: &str, value: f64, when: &str) -> ModelError {
+    ModelError::error(format!(
+        "the model's {quantity} is {value} {when}: the outputs computed from it would not be finite \
+         numbers, which is an error, never a value (the instance is in the error state; restore a \
+         saved FMU state or reset it)"
     ))
 }
 

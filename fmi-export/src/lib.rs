@@ -109,7 +109,7 @@ pub use description::{
     Described, check_fmi3_description_is_the_fmi2_table, check_model_description_file,
     check_model_description3_file,
 };
-pub use model::{Context, DefaultExperiment, Experiment, Model, ModelError, ModelInfo};
+pub use model::{Context, DefaultExperiment, Experiment, Finiteness, Model, ModelError, ModelInfo};
 pub use state_reader::StateReader;
 pub use status::Status;
 pub use variables::{Causality, DirectInputs, Initial, Variability, Variable};

@@ -101,6 +101,26 @@ impl ModelError {
     }
 }
 
+/// What a model says, after a successful step, about the quantities its outputs are computed from.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Finiteness {
+    /// Every quantity the outputs are computed from is finite, and so is every output the step
+    /// computed. An output computed later from them that is still not a finite number (an overflow)
+    /// is refused where it is read: `fmi2GetReal` returns fmi2Error naming it, never the value.
+    Vouched,
+    /// `quantity` (named for a reader, e.g. "displacement of dof 7") is `value`, not a finite
+    /// number: the step is an fmi2Error naming it.
+    NotFinite {
+        /// What is not finite.
+        quantity: String,
+        /// Its value (NaN or ±inf).
+        value: f64,
+    },
+    /// The model does not vouch for its state: the adapter computes every Real output after the
+    /// step and checks that it is finite.
+    Unchecked,
+}
+
 /// What a model call can say besides its result: messages through the importer's logger. A warning
 /// makes the call return fmi2Warning.
 pub struct Context<'a> {
@@ -189,6 +209,15 @@ pub trait Model: Clone + Send + 'static {
         step: f64,
         ctx: &mut Context,
     ) -> Result<(), ModelError>;
+
+    /// Called after every successful [`Model::do_step`]: whether the state the outputs are computed
+    /// from is finite. The default, [`Finiteness::Unchecked`], makes the adapter compute and check
+    /// every Real output after every step; a model whose outputs are computed lazily overrides it
+    /// with a check of its state, so that a step costs no output nobody reads. Must not allocate
+    /// unless it reports [`Finiteness::NotFinite`].
+    fn finiteness_after_step(&self) -> Finiteness {
+        Finiteness::Unchecked
+    }
 
     /// `fmi2Terminate`.
     fn terminate(&mut self, _ctx: &mut Context) -> Result<(), ModelError> {

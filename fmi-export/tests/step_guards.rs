@@ -1,12 +1,14 @@
 //! The export layer's own guards, through the extern "C" functions `export_fmi2!` generates for a
 //! model whose outputs can be made non-finite on purpose: fmi2DoStep refuses a step beyond the
 //! declared maximum or one that does not change the time, and an output that is not a finite number
-//! is an fmi2Error naming the variable, never a value.
+//! is an fmi2Error naming the variable, never a value: after the step when the model does not vouch
+//! for its state (the adapter then checks every output), or when read when the model vouches for a
+//! finite state and the output is computed lazily from it.
 
 use fmi_export::abi::*;
 use fmi_export::{
-    Context, DefaultExperiment, Described, Model, ModelError, ModelInfo, StateReader, Variable,
-    units,
+    Context, DefaultExperiment, Described, Finiteness, Model, ModelError, ModelInfo, StateReader,
+    Variable, units,
 };
 use std::ffi::{CStr, CString};
 use std::sync::Mutex;
@@ -14,9 +16,12 @@ use std::sync::Mutex;
 /// The largest step the test model declares (s).
 const H_MAX: f64 = 10.0;
 
-/// y = sqrt(u) after each step (NaN for u < 0), z = 1 / k from initialisation on (inf for k = 0).
+/// y = sqrt(u) after each step (NaN for u < 0), z = 1 / k from initialisation on (inf for k = 0),
+/// w = 1 / (u - 3) computed when read (inf for u = 3). With `vouch` the model vouches for y after a
+/// step (its state); without, the adapter checks every output.
 #[derive(Clone, Debug)]
 struct Fragile {
+    vouch: bool,
     k: f64,
     u: f64,
     y: f64,
@@ -68,10 +73,23 @@ impl Model for Fragile {
             ),
             Variable::real_output("y", "sqrt(u)", units::ONE, |m: &Self| m.y),
             Variable::real_output("z", "1 / k", units::ONE, |m: &Self| m.z),
+            Variable::real_output("w", "1 / (u - 3), when read", units::ONE, |m: &Self| {
+                1.0 / (m.u - 3.0)
+            }),
+            Variable::boolean_parameter(
+                "vouch",
+                "the model vouches for its state after a step",
+                |m: &Self| m.vouch,
+                |m, x| {
+                    m.vouch = x;
+                    Ok(())
+                },
+            ),
         ]
     }
     fn new() -> Self {
         Fragile {
+            vouch: false,
             k: 1.0,
             u: 0.0,
             y: 0.0,
@@ -88,17 +106,36 @@ impl Model for Fragile {
         self.steps += 1;
         Ok(())
     }
+    fn finiteness_after_step(&self) -> Finiteness {
+        match (self.vouch, self.y.is_finite()) {
+            (false, _) => Finiteness::Unchecked,
+            (true, true) => Finiteness::Vouched,
+            (true, false) => Finiteness::NotFinite {
+                quantity: "output \"y\"".into(),
+                value: self.y,
+            },
+        }
+    }
     fn write_state(&self, out: &mut Vec<u8>) {
         for x in [self.k, self.u, self.y, self.z] {
             out.extend_from_slice(&x.to_le_bytes());
         }
         out.extend_from_slice(&self.steps.to_le_bytes());
+        out.push(u8::from(self.vouch));
     }
     fn read_state(&mut self, bytes: &[u8]) -> Result<(), String> {
         let mut r = StateReader::new(bytes);
         let (k, u, y, z, steps) = (r.f64()?, r.f64()?, r.f64()?, r.f64()?, r.u64()?);
+        let vouch = r.bool()?;
         r.finish()?;
-        *self = Fragile { k, u, y, z, steps };
+        *self = Fragile {
+            vouch,
+            k,
+            u,
+            y,
+            z,
+            steps,
+        };
         Ok(())
     }
 }
@@ -138,6 +175,12 @@ unsafe extern "C" {
         n: usize,
         v: *const fmi2Real,
     ) -> fmi2Status;
+    fn fmi2SetBoolean(
+        c: fmi2Component,
+        vr: *const fmi2ValueReference,
+        n: usize,
+        v: *const fmi2Boolean,
+    ) -> fmi2Status;
     fn fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, no_set: fmi2Boolean) -> fmi2Status;
     fn fmi2GetRealStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Real) -> fmi2Status;
 }
@@ -148,6 +191,8 @@ const K: u32 = 0;
 const U: u32 = 1;
 const Y: u32 = 2;
 const Z: u32 = 3;
+const W: u32 = 4;
+const VOUCH: u32 = 5;
 
 type Log = Mutex<Vec<(fmi2Status, String)>>;
 
@@ -233,6 +278,13 @@ impl Fmu {
         assert_eq!(unsafe { fmi2ExitInitializationMode(fmu.c) }, OK);
         fmu
     }
+    /// An initialised instance at 0 s that vouches for its state after a step.
+    fn vouching() -> Fmu {
+        let fmu = Fmu::initialising(0.0);
+        assert_eq!(unsafe { fmi2SetBoolean(fmu.c, &VOUCH, 1, &1) }, OK);
+        assert_eq!(unsafe { fmi2ExitInitializationMode(fmu.c) }, OK);
+        fmu
+    }
     fn set(&self, vr: u32, x: f64) -> fmi2Status {
         unsafe { fmi2SetReal(self.c, &vr, 1, &x) }
     }
@@ -307,6 +359,55 @@ fn a_non_finite_output_after_a_step_is_an_error_naming_it_and_never_read() {
     let (status, value) = fmu.get(Y);
     assert_eq!(status, ERROR, "reading the NaN output is an error");
     assert_eq!(value, -12345.0, "and nothing is written");
+    assert_eq!(
+        fmu.step(0.1, 0.1),
+        ERROR,
+        "the instance is in the error state"
+    );
+}
+
+#[test]
+fn a_non_finite_lazy_output_is_an_error_after_the_step_of_a_model_that_does_not_vouch() {
+    let fmu = Fmu::initialised(0.0);
+    assert_eq!(fmu.set(U, 3.0), OK);
+    assert_eq!(fmu.step(0.0, 0.1), ERROR, "the adapter computes w = inf");
+    let (_, text) = fmu.last();
+    assert!(text.contains("\"w\"") && text.contains("inf"), "{text}");
+}
+
+#[test]
+fn a_state_the_model_does_not_vouch_for_is_an_error_after_the_step_naming_it() {
+    let fmu = Fmu::vouching();
+    assert_eq!(fmu.set(U, 4.0), OK);
+    assert_eq!(fmu.step(0.0, 0.1), OK);
+    assert_eq!(fmu.get(Y), (OK, 2.0));
+    assert_eq!(fmu.set(U, -1.0), OK);
+    assert_eq!(fmu.step(0.1, 0.1), ERROR);
+    let (status, text) = fmu.last();
+    assert_eq!(status, ERROR);
+    assert!(text.contains("\"y\"") && text.contains("NaN"), "{text}");
+    assert_eq!(fmu.get(Y).0, ERROR, "reading the NaN output is an error");
+    assert_eq!(
+        fmu.step(0.1, 0.1),
+        ERROR,
+        "the instance is in the error state"
+    );
+}
+
+#[test]
+fn a_lazy_output_of_a_vouched_state_is_checked_when_read() {
+    let fmu = Fmu::vouching();
+    assert_eq!(fmu.set(U, 3.0), OK);
+    assert_eq!(
+        fmu.step(0.0, 0.1),
+        OK,
+        "y = sqrt(3) is finite; w is not computed"
+    );
+    let (status, value) = fmu.get(W);
+    assert_eq!(status, ERROR, "w = 1 / 0 is an error when read");
+    assert_eq!(value, -12345.0, "and nothing is written");
+    let (_, text) = fmu.last();
+    assert!(text.contains("\"w\"") && text.contains("inf"), "{text}");
     assert_eq!(
         fmu.step(0.1, 0.1),
         ERROR,

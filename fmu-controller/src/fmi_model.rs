@@ -16,7 +16,7 @@ use crate::measurement::Measurement;
 use crate::names::{LEVEL_NAMES, MUSCLE_NAMES, TABLE2_TARGET_Z_MM};
 use crate::parameters::{Field, Parameter, Parameters};
 use fmi_export::units::{self, Unit};
-use fmi_export::{Context, DefaultExperiment, Model, ModelError, ModelInfo, Variable};
+use fmi_export::{Context, DefaultExperiment, Finiteness, Model, ModelError, ModelInfo, Variable};
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
@@ -220,6 +220,18 @@ pub fn controller_variables<C: FmiController>() -> Vec<Variable<ControllerFmu<C>
     v
 }
 
+/// The name of output `k`: the activations in muscle order, then the diagnostics in their order.
+#[cold]
+fn output_name<C: FmiController>(k: usize) -> String {
+    match MUSCLE_NAMES.get(k) {
+        Some(name) => format!("output muscle.{name}.activation"),
+        None => C::diagnostic_specs()
+            .into_iter()
+            .nth(k - MUSCLE_NAMES.len())
+            .map_or_else(|| format!("output {k}"), |s| format!("output {}", s.name)),
+    }
+}
+
 /// Version of the serialised model payload.
 const PAYLOAD_VERSION: u32 = 1;
 
@@ -305,11 +317,27 @@ impl<C: FmiController> Model for ControllerFmu<C> {
         _ctx: &mut Context,
     ) -> Result<(), ModelError> {
         // The core validates everything before it changes anything, so on error the state is unchanged.
-        // An output that the step makes non-finite is refused by the export layer after the step.
+        // An output that the step makes non-finite is refused after the step
+        // (`finiteness_after_step`).
         self.controller
             .step(&self.measurement, step)
             .map_err(model_error)?;
         self.refresh_outputs().map_err(model_error)
+    }
+
+    /// The step computes every output (activations and diagnostics): each is finite.
+    fn finiteness_after_step(&self) -> Finiteness {
+        let outputs = || self.activations.iter().chain(&self.diagnostics);
+        if outputs().fold(true, |ok, x| ok & x.is_finite()) {
+            return Finiteness::Vouched;
+        }
+        match outputs().enumerate().find(|(_, x)| !x.is_finite()) {
+            None => Finiteness::Vouched,
+            Some((k, x)) => Finiteness::NotFinite {
+                quantity: output_name::<C>(k),
+                value: *x,
+            },
+        }
     }
 
     fn write_state(&self, out: &mut Vec<u8>) {

@@ -1,9 +1,12 @@
 //! What a co-simulation step costs against what its physics costs, side by side in one run (a plain
-//! bench binary: `cargo bench -p harness --bench cosim_step [-- --case N] [-- --quick]`; needs the
-//! packaged FMUs of `cargo xtask dist`, from `$SPINE_DIST` or `<repo>/dist`).
+//! bench binary: `cargo bench -p harness --bench cosim_step [-- --case N] [-- --step H] [-- --stop T]
+//! [-- --quick]`; needs the packaged FMUs of `cargo xtask dist`, from `$SPINE_DIST` or
+//! `<repo>/dist`).
 //!
-//! - co-simulation: case N (default 1) for 20 s at 1 ms, Jacobi, SpinePlant + NeuroFuzzyController
-//!   through the packaged FMUs and the master, nothing recorded but the first and last points;
+//! - co-simulation: case N (default 1) for T s (default 2) at the exchange step H (default the
+//!   system's, 0.1 ms: 20 000 steps), Jacobi, SpinePlant + NeuroFuzzyController through the
+//!   packaged FMUs and the master, on the FMUs' defaults, nothing recorded but the first and last
+//!   points;
 //! - plant's own advance: `Plant::advance` of the same case, step by step with the activations the
 //!   co-simulation sent the plant (read back from a recording run), so the same trajectory (checked:
 //!   the final positions agree to 1e-9 relative).
@@ -23,8 +26,8 @@ use fmu_plant::names::{MUSCLE_NAMES, NODE_NAMES};
 use fmu_plant::{Plant, PlantInputs, PlantParams};
 use harness::spine::{case_parameters, spine_system};
 
-const STEP_S: f64 = 1e-3;
-const STEPS: usize = 20_000;
+/// The default run: 2 s at the system's exchange step (20 000 steps at 0.1 ms).
+const STOP_S: f64 = 2.0;
 
 /// CPU time of this thread (s) from /proc/thread-self/schedstat; wall time where that is missing.
 fn cpu_now() -> Option<f64> {
@@ -55,11 +58,22 @@ fn dist_dir() -> PathBuf {
     )
 }
 
-fn experiment(record_every: usize) -> Experiment {
+/// The value after `--flag` in `args`, parsed, or `default`.
+fn option<T: std::str::FromStr>(args: &[String], flag: &str, default: T) -> T {
+    args.iter()
+        .position(|a| a == flag)
+        .and_then(|i| args.get(i + 1))
+        .map_or(default, |v| {
+            v.parse()
+                .unwrap_or_else(|_| panic!("{flag} {v}: not a number"))
+        })
+}
+
+fn experiment(stop_s: f64, step_s: f64, record_every: usize) -> Experiment {
     Experiment {
         start: 0.0,
-        stop: STEPS as f64 * STEP_S,
-        step: STEP_S,
+        stop: stop_s,
+        step: step_s,
         algorithm: Algorithm::Jacobi,
         record_every,
         tolerance: None,
@@ -69,12 +83,15 @@ fn experiment(record_every: usize) -> Experiment {
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let quick = args.iter().any(|a| a == "--quick");
-    let case: u8 = args
-        .iter()
-        .position(|a| a == "--case")
-        .and_then(|i| args.get(i + 1))
-        .map_or(1, |c| c.parse().expect("--case N, N in 1..=5"));
+    let case: u8 = option(&args, "--case", 1);
     assert!((1..=5).contains(&case), "--case {case}: 1..=5");
+    let step_s: f64 = option(&args, "--step", fmu_plant::DEFAULT_EXCHANGE_STEP_S);
+    let stop_s: f64 = option(&args, "--stop", STOP_S);
+    assert!(
+        step_s > 0.0 && stop_s > step_s,
+        "--step {step_s} --stop {stop_s}"
+    );
+    let steps = (stop_s / step_s).round() as usize;
     let repetitions = if quick { 3 } else { 7 };
     let (plant_fmu, controller_fmu) = (
         dist_dir().join("SpinePlant.fmu"),
@@ -91,8 +108,9 @@ fn main() {
     let system = spine_system(&plant_fmu, &controller_fmu, case_parameters(case).unwrap());
 
     // The activations the plant receives at every step: the controller's outputs at t_n (Jacobi).
-    let mut recording = Simulation::new(&system, experiment(1), Arc::new(NullSink)).unwrap();
-    let mut table = Table::with_capacity(STEPS + 1, recording.columns().len());
+    let mut recording =
+        Simulation::new(&system, experiment(stop_s, step_s, 1), Arc::new(NullSink)).unwrap();
+    let mut table = Table::with_capacity(steps + 1, recording.columns().len());
     let outcome = recording.run(&mut table, &mut |_| {}).unwrap();
     assert!(outcome.is_complete(), "{:?}", outcome.failure);
     let activations: Vec<Vec<f64>> = MUSCLE_NAMES
@@ -111,8 +129,8 @@ fn main() {
     let plant = Plant::new(PlantParams::case(case).unwrap()).unwrap();
     // The step sizes the master passes: t_{n+1} − t_n of its communication points (a few ulp off
     // h; the open-loop column amplifies any difference).
-    let timing = experiment(STEPS);
-    let steps_s: Vec<f64> = (0..STEPS)
+    let timing = experiment(stop_s, step_s, steps);
+    let steps_s: Vec<f64> = (0..steps)
         .map(|n| timing.time(n + 1) - timing.time(n))
         .collect();
     // (final state, Newton iterations, residual evaluations, tangent updates)
@@ -144,8 +162,12 @@ fn main() {
 
     let (mut cosim, mut advance) = (Vec::new(), Vec::new());
     for _ in 0..repetitions {
-        let mut simulation =
-            Simulation::new(&system, experiment(STEPS), Arc::new(NullSink)).unwrap();
+        let mut simulation = Simulation::new(
+            &system,
+            experiment(stop_s, step_s, steps),
+            Arc::new(NullSink),
+        )
+        .unwrap();
         cosim.push(timed(|| {
             let outcome = simulation.run(&mut NoResults, &mut |_| {}).unwrap();
             assert!(outcome.is_complete());
@@ -154,17 +176,19 @@ fn main() {
             std::hint::black_box(replay());
         }));
     }
-    let per_step = |v: Vec<f64>| median(v) / STEPS as f64 * 1e6;
+    let per_step = |v: Vec<f64>| median(v) / steps as f64 * 1e6;
     let (cosim, advance) = (per_step(cosim), per_step(advance));
     println!(
-        "case {case}, 20 s at 1 ms, Jacobi, median of {repetitions} (thread CPU time):\n\
+        "case {case}, {stop_s} s at {} ms ({steps} steps), Jacobi, median of {repetitions} (thread \
+         CPU time):\n\
          \x20 co-simulation step (SpinePlant + NeuroFuzzyController FMUs, master): {cosim:.3} us\n\
          \x20 plant's own advance on the same trajectory:                         {advance:.3} us \
          ({:.2} Newton iterations, {:.2} residual evaluations, {:.3} tangent updates per step)\n\
          \x20 ratio {:.2} (target <= 1.5)",
-        work.0 as f64 / STEPS as f64,
-        work.1 as f64 / STEPS as f64,
-        work.2 as f64 / STEPS as f64,
+        step_s * 1e3,
+        work.0 as f64 / steps as f64,
+        work.1 as f64 / steps as f64,
+        work.2 as f64 / steps as f64,
         cosim / advance
     );
 }

@@ -2,8 +2,10 @@
 //! initialisation ends, its state, and the outputs of the current state and inputs.
 
 use crate::saved_state;
-use fmi_export::{Context, DefaultExperiment, Experiment, Model, ModelError, ModelInfo, Variable};
-use fmu_plant::names::{N_LEVELS, N_MUSCLES, N_SEGMENTS};
+use fmi_export::{
+    Context, DefaultExperiment, Experiment, Finiteness, Model, ModelError, ModelInfo, Variable,
+};
+use fmu_plant::names::{N_LEVELS, N_MUSCLES, N_SEGMENTS, NODE_NAMES};
 use fmu_plant::{
     MuscleOutput, NewtonMatrixKey, NodeOutput, Plant, PlantError, PlantInputs, PlantParams,
     PlantState, SegmentOutput,
@@ -149,6 +151,49 @@ fn check_step_cost(plant: &Plant, time_s: f64, step_s: f64) -> Result<(), ModelE
     Ok(())
 }
 
+/// The node output names, in the order of [`node_values`].
+const NODE_OUTPUTS: [&str; 6] = ["x", "z", "theta", "x_dot", "z_dot", "theta_dot"];
+
+fn node_values(o: &NodeOutput) -> [f64; 6] {
+    [
+        o.x_mm,
+        o.z_mm,
+        o.theta_rad,
+        o.x_dot_mm_per_s,
+        o.z_dot_mm_per_s,
+        o.theta_dot_rad_per_s,
+    ]
+}
+
+/// Whether every value is finite, without a branch per value (this runs after every step).
+fn all_finite(values: &[f64]) -> bool {
+    values.iter().fold(true, |ok, x| ok & x.is_finite())
+}
+
+/// The first quantity that is not finite, named, of a state that [`all_finite`] refused.
+#[cold]
+fn first_non_finite(
+    time_s: f64,
+    vectors: &[(&str, &Vec<f64>)],
+    nodes: impl Iterator<Item = [f64; 6]>,
+) -> Finiteness {
+    let not_finite = |quantity: String, value: f64| Finiteness::NotFinite { quantity, value };
+    if !time_s.is_finite() {
+        return not_finite("time (s)".into(), time_s);
+    }
+    for (name, values) in vectors {
+        if let Some(k) = values.iter().position(|x| !x.is_finite()) {
+            return not_finite(format!("{name} of dof {k}"), values[k]);
+        }
+    }
+    for (node, values) in NODE_NAMES.iter().zip(nodes) {
+        if let Some(k) = values.iter().position(|x| !x.is_finite()) {
+            return not_finite(format!("output node.{node}.{}", NODE_OUTPUTS[k]), values[k]);
+        }
+    }
+    Finiteness::Unchecked
+}
+
 fn step_failure(e: PlantError) -> ModelError {
     match e {
         PlantError::Unstable { .. } => ModelError::discard(format!(
@@ -250,6 +295,28 @@ impl Model for SpinePlant {
         self.outputs_valid = true;
         self.loads.take();
         Ok(())
+    }
+
+    /// The state (time, displacements, velocities, accelerations) and the node outputs the step
+    /// computed are finite; the muscle and segment outputs, computed from them and the inputs when
+    /// first read, are checked there.
+    fn finiteness_after_step(&self) -> Finiteness {
+        let Some(state) = &self.state else {
+            return Finiteness::Unchecked;
+        };
+        let vectors = [
+            ("displacement", &state.displacement),
+            ("velocity", &state.velocity),
+            ("acceleration", &state.acceleration),
+        ];
+        let nodes = self.nodes.iter().map(node_values);
+        if state.time_s.is_finite()
+            && vectors.iter().all(|(_, v)| all_finite(v))
+            && nodes.clone().all(|v| all_finite(&v))
+        {
+            return Finiteness::Vouched;
+        }
+        first_non_finite(state.time_s, &vectors, nodes)
     }
 
     fn write_state(&self, out: &mut Vec<u8>) {
