@@ -401,3 +401,80 @@ impl Drop for Instance<'_> {
         unsafe { (self.api().free_instance)(self.c) }
     }
 }
+
+impl crate::driver::Importer for Fmu {
+    type Instance<'a> = Instance<'a>;
+
+    fn layout(&self) -> &Layout {
+        &self.layout
+    }
+
+    fn instantiate(&self) -> Instance<'_> {
+        Fmu::instantiate(self)
+    }
+
+    fn c_name(&self, fmi2_name: &str) -> &'static str {
+        crate::driver::c_names(fmi2_name).0
+    }
+
+    fn state_name(&self, state: fmi_export::lifecycle::Lifecycle) -> &'static str {
+        state.name()
+    }
+}
+
+impl crate::driver::Session for Instance<'_> {
+    fn layout(&self) -> &Layout {
+        &self.fmu.layout
+    }
+    fn messages(&self) -> Vec<Message> {
+        Instance::messages(self)
+    }
+    fn setup(&self, start_s: f64) -> fmi2Status {
+        Instance::setup(self, start_s)
+    }
+    fn enter_init(&self) -> fmi2Status {
+        Instance::enter_init(self)
+    }
+    fn exit_init(&self) -> fmi2Status {
+        Instance::exit_init(self)
+    }
+    fn step(&self, t: f64, h: f64) -> fmi2Status {
+        Instance::step(self, t, h)
+    }
+    fn terminate(&self) -> fmi2Status {
+        Instance::terminate(self)
+    }
+    fn reset(&self) -> fmi2Status {
+        Instance::reset(self)
+    }
+    fn set_reals(&self, vrs: &[u32], values: &[f64]) -> fmi2Status {
+        Instance::set_reals(self, vrs, values)
+    }
+    fn get_reals(&self, vrs: &[u32]) -> (fmi2Status, Vec<f64>) {
+        Instance::get_reals(self, vrs)
+    }
+    fn set_integer(&self, vr: u32, value: i32) -> fmi2Status {
+        Instance::set_integer(self, vr, value)
+    }
+    fn get_integer(&self, vr: u32) -> (fmi2Status, i32) {
+        Instance::get_integer(self, vr)
+    }
+    fn get_state_into(&self, slot: &mut FmuState) -> fmi2Status {
+        Instance::get_state_into(self, slot)
+    }
+    fn set_state(&self, s: FmuState) -> fmi2Status {
+        Instance::set_state(self, s)
+    }
+    fn free_state(&self, s: FmuState) -> (fmi2Status, bool) {
+        Instance::free_state(self, s)
+    }
+    fn serialize(&self, s: FmuState) -> (fmi2Status, Vec<u8>) {
+        Instance::serialize(self, s)
+    }
+    fn serialize_into(&self, s: FmuState, size: usize) -> fmi2Status {
+        Instance::serialize_into(self, s, size)
+    }
+    fn deserialize(&self, bytes: &[u8]) -> (fmi2Status, FmuState) {
+        Instance::deserialize(self, bytes)
+    }
+}

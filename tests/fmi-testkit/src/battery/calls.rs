@@ -1,31 +1,33 @@
-//! Bad calls and illegal call sequences: each returns what the standard says (NULL, fmi2Error,
-//! fmi2Discard), logs a message that names the problem, and after fmi2Error only what the standard
-//! allows is accepted until `fmi2Reset` makes the instance usable again. Nothing crashes.
+//! Bad calls and illegal call sequences: each returns what the standard says (NULL, Error,
+//! Discard), logs a message that names the problem, and after an Error only what the standard
+//! allows is accepted until Reset makes the instance usable again. Nothing crashes. The sequences
+//! ([`illegal_sequences`]) run in both FMI versions; the rest of [`bad_calls`] calls FMI 2.0's
+//! own functions.
 
 use super::Scenario;
+use crate::driver::{Importer, Session, Status};
 use crate::instance::{
     Args, CO_SIMULATION, DISCARD, DO_STEP_STATUS, ERROR, Fmu, Instance, LAST_SUCCESSFUL_TIME,
     MODEL_EXCHANGE, OK, WARNING,
 };
+use crate::layout::Layout;
 use fmi_export::abi::*;
+use fmi_export::lifecycle::Lifecycle;
 use fmi_export::variables::ScalarType;
 use fmi_export::{Causality, Variability};
 
-/// One call that must fail with fmi2Error, logging `needle`.
-struct BadCall<'a> {
+/// One call that must fail with Error, logging `needle`.
+struct BadCall<'a, S> {
     what: &'static str,
     needle: String,
-    call: Box<dyn Fn(&Instance) -> fmi2Status + 'a>,
+    call: Box<dyn Fn(&S) -> Status + 'a>,
 }
 
-/// Runs every check of this module.
+/// Runs every check of this module (FMI 2.0).
 pub fn bad_calls(fmu: &Fmu, scenario: &Scenario) {
     instantiation(fmu);
     null_instance(fmu);
-    calls_out_of_order(fmu, scenario);
-    refused_calls_leave_only_getters_and_reset(fmu, scenario);
-    out_of_range_parameters(fmu);
-    after_terminate(fmu, scenario);
+    illegal_sequences(fmu, scenario);
     null_arrays(fmu, scenario);
     debug_logging(fmu, scenario);
     unsupported_functions(fmu, scenario);
@@ -115,15 +117,34 @@ fn null_instance(fmu: &Fmu) {
     }
 }
 
+/// The illegal call sequences of either FMI version: calls out of order, refused calls that leave
+/// only getters and Reset, parameters out of range, calls after Terminate.
+pub fn illegal_sequences<F: Importer>(fmu: &F, scenario: &Scenario) {
+    calls_out_of_order(fmu, scenario);
+    refused_calls_leave_only_getters_and_reset(fmu, scenario);
+    out_of_range_parameters(fmu);
+    after_terminate(fmu, scenario);
+}
+
 /// DoStep before initialisation is an error; in the error state setters and initialisation are
 /// refused, getters allowed, and Reset recovers.
-fn calls_out_of_order(fmu: &Fmu, scenario: &Scenario) {
+fn calls_out_of_order<F: Importer>(fmu: &F, scenario: &Scenario) {
     let i = fmu.instantiate();
     assert_eq!(i.step(0.0, scenario.step_s), ERROR);
-    i.assert_logged(ERROR, "fmi2DoStep is not allowed in state instantiated");
-    let input = first_real(fmu, Causality::Input);
+    i.assert_logged(
+        ERROR,
+        &format!(
+            "{} is not allowed in state {}",
+            fmu.c_name("fmi2DoStep"),
+            fmu.state_name(Lifecycle::Instantiated)
+        ),
+    );
+    let input = first_real(fmu.layout(), Causality::Input);
     assert_eq!(i.set_real(input.vr, input.start.unwrap_or(0.0)), ERROR);
-    i.assert_logged(ERROR, "not allowed in state error");
+    i.assert_logged(
+        ERROR,
+        &format!("not allowed in state {}", fmu.state_name(Lifecycle::Error)),
+    );
     assert_eq!(i.enter_init(), ERROR);
     assert_eq!(i.reset(), OK, "Reset after an error");
     for &(vr, value) in &scenario.parameters {
@@ -133,56 +154,58 @@ fn calls_out_of_order(fmu: &Fmu, scenario: &Scenario) {
     assert_eq!(i.step(0.0, scenario.step_s), OK, "{:?}", i.messages());
 }
 
-fn first_real(fmu: &Fmu, causality: Causality) -> &crate::layout::Variable {
-    fmu.layout
+fn first_real(layout: &Layout, causality: Causality) -> &crate::layout::Variable {
+    layout
         .select(causality, ScalarType::Real)
         .into_iter()
         .next()
-        .unwrap_or_else(|| panic!("{} has no Real {causality:?}", fmu.layout.model_identifier))
+        .unwrap_or_else(|| panic!("{} has no Real {causality:?}", layout.model_identifier))
 }
 
 /// The calls that must be refused on an initialised instance, from the FMU's own variables.
-fn refused_calls<'a>(fmu: &'a Fmu, scenario: &'a Scenario) -> Vec<BadCall<'a>> {
-    let layout = &fmu.layout;
+fn refused_calls<'a, S: Session>(
+    layout: &'a Layout,
+    scenario: &'a Scenario,
+) -> Vec<BadCall<'a, S>> {
     let h = scenario.step_s;
     let unknown = layout.unknown_vr();
-    let input = first_real(fmu, Causality::Input);
-    let output = first_real(fmu, Causality::Output);
+    let input = first_real(layout, Causality::Input);
+    let output = first_real(layout, Causality::Output);
     let mut calls = vec![
         BadCall {
             what: "unknown value reference",
             needle: format!("unknown value reference {unknown}"),
-            call: Box::new(move |i| i.get_reals(&[unknown]).0),
+            call: Box::new(move |i: &S| i.get_reals(&[unknown]).0),
         },
         BadCall {
             what: "a Real read as an Integer",
             needle: format!("is the Real variable \"{}\", not a Integer", output.name),
-            call: Box::new(move |i| i.get_integer(output.vr).0),
+            call: Box::new(move |i: &S| i.get_integer(output.vr).0),
         },
         BadCall {
             what: "NaN input",
             needle: format!("\"{}\" cannot be set to NaN", input.name),
-            call: Box::new(move |i| i.set_real(input.vr, f64::NAN)),
+            call: Box::new(move |i: &S| i.set_real(input.vr, f64::NAN)),
         },
         BadCall {
             what: "an output set",
             needle: format!("\"{}\" (causality output) cannot be set", output.name),
-            call: Box::new(move |i| i.set_real(output.vr, 0.5)),
+            call: Box::new(move |i: &S| i.set_real(output.vr, 0.5)),
         },
         BadCall {
             what: "a communication point ahead of the instance's time",
             needle: "differs from the instance's time".into(),
-            call: Box::new(move |i| i.step(5.0, h)),
+            call: Box::new(move |i: &S| i.step(5.0, h)),
         },
         BadCall {
             what: "a zero step",
             needle: "communicationStepSize must be finite and > 0".into(),
-            call: Box::new(|i| i.step(0.0, 0.0)),
+            call: Box::new(|i: &S| i.step(0.0, 0.0)),
         },
         BadCall {
             what: "a NaN step",
             needle: "communicationStepSize must be finite and > 0".into(),
-            call: Box::new(|i| i.step(0.0, f64::NAN)),
+            call: Box::new(|i: &S| i.step(0.0, f64::NAN)),
         },
     ];
     if let Some(k) = layout
@@ -193,7 +216,7 @@ fn refused_calls<'a>(fmu: &'a Fmu, scenario: &'a Scenario) -> Vec<BadCall<'a>> {
         calls.push(BadCall {
             what: "an Integer read as a Real",
             needle: format!("is the Integer variable \"{}\", not a Real", k.name),
-            call: Box::new(move |i| i.get_reals(&[k.vr]).0),
+            call: Box::new(move |i: &S| i.get_reals(&[k.vr]).0),
         });
     }
     let parameters = layout.select(Causality::Parameter, ScalarType::Real);
@@ -204,7 +227,7 @@ fn refused_calls<'a>(fmu: &'a Fmu, scenario: &'a Scenario) -> Vec<BadCall<'a>> {
         calls.push(BadCall {
             what: "a fixed parameter after initialisation",
             needle: "cannot be set in state stepComplete".into(),
-            call: Box::new(move |i| i.set_real(p.vr, p.start.unwrap_or(0.0))),
+            call: Box::new(move |i: &S| i.set_real(p.vr, p.start.unwrap_or(0.0))),
         });
     }
     calls
@@ -213,10 +236,10 @@ fn refused_calls<'a>(fmu: &'a Fmu, scenario: &'a Scenario) -> Vec<BadCall<'a>> {
 /// Each refused call returns fmi2Error and logs why; then DoStep is refused, getters are allowed, and
 /// Reset with a new initialisation makes the instance usable again. Setting inputs and tunable
 /// parameters between steps stays allowed.
-fn refused_calls_leave_only_getters_and_reset(fmu: &Fmu, scenario: &Scenario) {
-    let outputs = fmu.layout.real_outputs();
+fn refused_calls_leave_only_getters_and_reset<F: Importer>(fmu: &F, scenario: &Scenario) {
+    let outputs = fmu.layout().real_outputs();
     let i = scenario.start(fmu);
-    for bad in refused_calls(fmu, scenario) {
+    for bad in refused_calls(fmu.layout(), scenario) {
         let what = bad.what;
         assert_eq!((bad.call)(&i), ERROR, "{what}");
         let last = i.last();
@@ -243,7 +266,7 @@ fn refused_calls_leave_only_getters_and_reset(fmu: &Fmu, scenario: &Scenario) {
         assert_eq!(i.initialise(), [OK; 3], "usable again after Reset ({what})");
     }
     assert_eq!(i.step(0.0, scenario.step_s), OK, "{:?}", i.messages());
-    for p in fmu.layout.select(Causality::Parameter, ScalarType::Real) {
+    for p in fmu.layout().select(Causality::Parameter, ScalarType::Real) {
         if p.variability == Variability::Tunable {
             assert_eq!(
                 i.set_real(p.vr, p.start.unwrap_or(0.0)),
@@ -257,8 +280,8 @@ fn refused_calls_leave_only_getters_and_reset(fmu: &Fmu, scenario: &Scenario) {
 
 /// Every bounded parameter refuses a value just outside each bound before initialisation, naming the
 /// variable, the value and the range.
-fn out_of_range_parameters(fmu: &Fmu) {
-    for p in &fmu.layout.variables {
+fn out_of_range_parameters<F: Importer>(fmu: &F) {
+    for p in &fmu.layout().variables {
         if p.causality != Causality::Parameter {
             continue;
         }
@@ -285,14 +308,21 @@ fn out_of_range_parameters(fmu: &Fmu) {
     }
 }
 
-/// After fmi2Terminate, setters and DoStep are refused; Reset recovers.
-fn after_terminate(fmu: &Fmu, scenario: &Scenario) {
+/// After Terminate, setters and DoStep are refused; Reset recovers.
+fn after_terminate<F: Importer>(fmu: &F, scenario: &Scenario) {
     let i = scenario.start(fmu);
     assert_eq!(i.step(0.0, scenario.step_s), OK);
     assert_eq!(i.terminate(), OK);
-    let input = first_real(fmu, Causality::Input);
+    let input = first_real(fmu.layout(), Causality::Input);
     assert_eq!(i.set_real(input.vr, input.start.unwrap_or(0.0)), ERROR);
-    i.assert_logged(ERROR, "fmi2SetReal is not allowed in state terminated");
+    i.assert_logged(
+        ERROR,
+        &format!(
+            "{} is not allowed in state {}",
+            fmu.c_name("fmi2SetReal"),
+            fmu.state_name(Lifecycle::Terminated)
+        ),
+    );
     assert_eq!(i.step(scenario.step_s, scenario.step_s), ERROR);
     i.assert_logged(ERROR, "not allowed in state");
     assert_eq!(i.reset(), OK);
@@ -302,7 +332,7 @@ fn after_terminate(fmu: &Fmu, scenario: &Scenario) {
 /// NULL arrays with a non-zero length are errors naming the argument; with length 0 they are fine.
 fn null_arrays(fmu: &Fmu, scenario: &Scenario) {
     let api = &fmu.api;
-    let vrs = [first_real(fmu, Causality::Output).vr];
+    let vrs = [first_real(&fmu.layout, Causality::Output).vr];
     let i = scenario.start(fmu);
     let mut out = [0.0f64; 2];
     // SAFETY: the NULL arrays must be rejected before anything reads them.

@@ -1,6 +1,7 @@
-//! The generic batteries, run on every FMU the workspace ships: each takes the loaded [`Fmu`] and a
-//! [`Scenario`] that says how to drive it, and asserts what the FMI 2.0 standard and the export layer
-//! promise, naming the call that broke it.
+//! The generic batteries, run on every FMU the workspace ships: each takes the loaded FMU (an
+//! [`Importer`]: [`crate::Fmu`] for FMI 2.0, [`crate::Fmu3`] for FMI 3.0, where the battery runs in
+//! both versions) and a [`Scenario`] that says how to drive it, and asserts what the standard and
+//! the export layer promise, naming the call that broke it.
 
 mod calls;
 mod memory;
@@ -10,15 +11,16 @@ mod symbols;
 mod threads;
 mod values;
 
-pub use calls::bad_calls;
+pub use calls::{bad_calls, illegal_sequences};
 pub use memory::memory_stays_flat;
-pub use states::states;
+pub use states::{restored_in_another_process, states};
 pub use steps::absurd_steps;
 pub use symbols::exports_exactly_the_fmi2_functions;
 pub use threads::threads;
 pub use values::non_finite_values;
 
-use crate::instance::{Fmu, Instance, WARNING};
+use crate::driver::{Importer, Session};
+use crate::instance::WARNING;
 
 /// Real inputs of one step: (value reference, value) pairs.
 pub type Inputs = Vec<(u32, f64)>;
@@ -81,14 +83,14 @@ impl Scenario {
     /// Every Real input oscillates around its start value with the amplitude `amplitude` gives it (see
     /// [`Scenario::sinusoidal`]).
     pub fn around_start(
-        fmu: &Fmu,
+        fmu: &impl Importer,
         step_s: f64,
         steps: usize,
         parameters: Vec<(u32, f64)>,
         amplitude: impl Fn(&crate::layout::Variable) -> f64,
     ) -> Scenario {
         let signals = fmu
-            .layout
+            .layout()
             .select(
                 fmi_export::Causality::Input,
                 fmi_export::variables::ScalarType::Real,
@@ -104,14 +106,14 @@ impl Scenario {
     }
 
     /// A new instance initialised with the scenario's parameters.
-    pub fn start<'a>(&self, fmu: &'a Fmu) -> Instance<'a> {
+    pub fn start<'a, F: Importer>(&self, fmu: &'a F) -> F::Instance<'a> {
         fmu.initialised(&self.parameters)
     }
 
     /// Runs `n` steps from step `k0` (time `k0` · step) along trajectory `phase`; returns the bits of
-    /// every Real output after every step. Every call must return at most fmi2Warning.
-    pub fn run(&self, inst: &Instance, k0: usize, n: usize, phase: f64) -> Vec<u64> {
-        let outputs = inst.fmu.layout.real_outputs();
+    /// every Real output after every step. Every call must return at most Warning.
+    pub fn run(&self, inst: &impl Session, k0: usize, n: usize, phase: f64) -> Vec<u64> {
+        let outputs = inst.layout().real_outputs();
         let mut bits = Vec::with_capacity(n * outputs.len());
         for k in k0..k0 + n {
             let (vrs, values): (Vec<u32>, Vec<f64>) = (self.inputs)(k, phase).into_iter().unzip();
@@ -177,6 +179,56 @@ macro_rules! ffi_batteries {
         #[test]
         fn the_library_exports_exactly_the_fmi2_functions() {
             $crate::battery::exports_exactly_the_fmi2_functions(&$crate::library_path($crate_name));
+        }
+    };
+}
+
+/// [`ffi_batteries!`] for an FMI 3.0 FMU crate `$crate_name` (underscored) whose model is `$model`:
+/// a `fn fmu() -> &'static Fmu3` loading its library once, and one `#[test]` per battery that runs
+/// in both versions: the illegal call sequences, NaN and infinite values, absurd steps, instances
+/// in threads, FMU-state round trips in this process and restored in another one.
+#[macro_export]
+macro_rules! ffi_batteries3 {
+    ($crate_name:literal, $model:ty, $scenario:expr) => {
+        fn fmu() -> &'static $crate::Fmu3 {
+            static FMU: ::std::sync::OnceLock<$crate::Fmu3> = ::std::sync::OnceLock::new();
+            FMU.get_or_init(|| $crate::Fmu3::load::<$model>($crate_name))
+        }
+
+        #[test]
+        fn illegal_call_sequences_are_refused_with_a_reason_and_reset_recovers() {
+            $crate::battery::illegal_sequences(fmu(), &$scenario);
+        }
+
+        #[test]
+        fn nan_and_infinite_values_never_give_non_finite_outputs() {
+            $crate::battery::non_finite_values(fmu(), &$scenario);
+        }
+
+        #[test]
+        fn absurd_steps_are_refused_and_extreme_inputs_never_give_non_finite_outputs() {
+            let max_step_s =
+                <$model as $crate::fmi_export::Model>::info().max_communication_step_size_s;
+            $crate::battery::absurd_steps(fmu(), &$scenario, max_step_s);
+        }
+
+        #[test]
+        fn instances_in_threads_do_not_interfere() {
+            $crate::battery::threads(fmu(), &$scenario);
+        }
+
+        #[test]
+        fn saved_states_continue_bit_identically() {
+            $crate::battery::states(fmu(), &$scenario);
+        }
+
+        #[test]
+        fn a_serialized_state_restores_bit_identically_in_another_process() {
+            $crate::battery::restored_in_another_process(
+                fmu(),
+                &$scenario,
+                "a_serialized_state_restores_bit_identically_in_another_process",
+            );
         }
     };
 }

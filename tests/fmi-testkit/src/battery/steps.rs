@@ -4,14 +4,14 @@
 //! at the extremes of f64 give finite outputs or a refusal, never fmi2OK with a non-finite output.
 
 use super::Scenario;
-use crate::instance::{DISCARD, ERROR, Fmu, Instance, OK, WARNING};
+use crate::driver::{Importer, Session, Status};
+use crate::instance::{DISCARD, ERROR, OK, WARNING};
 use fmi_export::Causality;
-use fmi_export::abi::fmi2Status;
 use fmi_export::variables::ScalarType;
 
 /// Runs every check of this module; `max_step_s` is the largest communication step (s) the FMU
 /// declares (`ModelInfo::max_communication_step_size_s`).
-pub fn absurd_steps(fmu: &Fmu, scenario: &Scenario, max_step_s: f64) {
+pub fn absurd_steps<F: Importer>(fmu: &F, scenario: &Scenario, max_step_s: f64) {
     for h in [1e308, 1e200, max_step_s * (1.0 + f64::EPSILON)] {
         let i = scenario.start(fmu);
         assert_eq!(i.step(0.0, h), ERROR, "h = {h:e}");
@@ -35,7 +35,7 @@ pub fn absurd_steps(fmu: &Fmu, scenario: &Scenario, max_step_s: f64) {
     );
     i.assert_logged(ERROR, "not representable");
 
-    let inputs = fmu.layout.select(Causality::Input, ScalarType::Real);
+    let inputs = fmu.layout().select(Causality::Input, ScalarType::Real);
     for x in [1e308, -1e308, 1e154] {
         for h in [scenario.step_s, max_step_s] {
             let context = format!("every Real input = {x:e}, h = {h:e} s");
@@ -64,7 +64,7 @@ pub fn absurd_steps(fmu: &Fmu, scenario: &Scenario, max_step_s: f64) {
 
 /// After a step that returned `s`: true (and every output finite) if it succeeded; false if it was
 /// refused or discarded with a logged reason.
-fn settled(i: &Instance, s: fmi2Status, context: &str) -> bool {
+fn settled(i: &impl Session, s: Status, context: &str) -> bool {
     match s {
         OK | WARNING => {
             finite_outputs(i, context);
@@ -82,8 +82,8 @@ fn settled(i: &Instance, s: fmi2Status, context: &str) -> bool {
 }
 
 /// Every Real output finite when fmi2GetReal succeeds.
-fn finite_outputs(i: &Instance, context: &str) {
-    let vrs = i.fmu.layout.real_outputs();
+fn finite_outputs(i: &impl Session, context: &str) {
+    let vrs = i.layout().real_outputs();
     let (s, values) = i.get_reals(&vrs);
     if s > WARNING {
         return;
@@ -92,7 +92,7 @@ fn finite_outputs(i: &Instance, context: &str) {
         assert!(
             x.is_finite(),
             "{context}: fmi2GetReal returned {s} with {} = {x}",
-            i.fmu.layout.variables[*vr as usize].name
+            i.layout().variables[*vr as usize].name
         );
     }
 }

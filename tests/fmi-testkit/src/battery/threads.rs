@@ -2,10 +2,10 @@
 //! trajectory, give bit-identical outputs to the same trajectories run one after another in one thread.
 
 use super::Scenario;
-use crate::instance::Fmu;
+use crate::driver::Importer;
 
 /// Four instances in four threads against four sequential runs.
-pub fn threads(fmu: &Fmu, scenario: &Scenario) {
+pub fn threads<F: Importer>(fmu: &F, scenario: &Scenario) {
     let phases = [0.0, 0.7, 1.9, 2.6];
     let run = |phase: f64| scenario.run(&scenario.start(fmu), 0, scenario.steps, phase);
     let sequential: Vec<Vec<u64>> = phases.iter().map(|&p| run(p)).collect();

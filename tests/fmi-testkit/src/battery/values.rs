@@ -4,14 +4,15 @@
 //! non-finite output.
 
 use super::Scenario;
-use crate::instance::{DISCARD, ERROR, Fmu, Instance, OK, WARNING};
+use crate::driver::{Importer, Session};
+use crate::instance::{DISCARD, ERROR, OK, WARNING};
 use crate::layout::Variable;
 use fmi_export::Causality;
 use fmi_export::variables::ScalarType;
 
 /// Runs every check of this module.
-pub fn non_finite_values(fmu: &Fmu, scenario: &Scenario) {
-    let layout = &fmu.layout;
+pub fn non_finite_values<F: Importer>(fmu: &F, scenario: &Scenario) {
+    let layout = fmu.layout();
     let inputs = layout.select(Causality::Input, ScalarType::Real);
     let parameters = layout.select(Causality::Parameter, ScalarType::Real);
     for v in inputs.iter().chain(&parameters) {
@@ -33,12 +34,12 @@ pub fn non_finite_values(fmu: &Fmu, scenario: &Scenario) {
 
 /// Whether every Real output of `i` can be read and is finite; panics if a read succeeds with a
 /// non-finite value.
-fn outputs_finite(i: &Instance, what: &str) -> bool {
-    let (s, values) = i.get_reals(&i.fmu.layout.real_outputs());
+fn outputs_finite(i: &impl Session, what: &str) -> bool {
+    let (s, values) = i.get_reals(&i.layout().real_outputs());
     if s > WARNING {
         return false;
     }
-    let layout = &i.fmu.layout;
+    let layout = i.layout();
     for (vr, x) in layout.real_outputs().iter().zip(&values) {
         assert!(
             x.is_finite(),
@@ -49,7 +50,7 @@ fn outputs_finite(i: &Instance, what: &str) -> bool {
     true
 }
 
-fn infinite_input(fmu: &Fmu, scenario: &Scenario, v: &Variable, x: f64) {
+fn infinite_input<F: Importer>(fmu: &F, scenario: &Scenario, v: &Variable, x: f64) {
     let what = format!("{} = {x} as input", v.name);
     let i = scenario.start(fmu);
     let s = i.set_real(v.vr, x);
@@ -76,7 +77,7 @@ fn infinite_input(fmu: &Fmu, scenario: &Scenario, v: &Variable, x: f64) {
     outputs_finite(&i, &format!("{what}, after a step"));
 }
 
-fn infinite_parameter(fmu: &Fmu, scenario: &Scenario, v: &Variable, x: f64) {
+fn infinite_parameter<F: Importer>(fmu: &F, scenario: &Scenario, v: &Variable, x: f64) {
     let what = format!("{} = {x} as parameter", v.name);
     let i = fmu.instantiate();
     assert_eq!(i.setup(0.0), OK);
