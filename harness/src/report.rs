@@ -5,6 +5,8 @@
 //! the static analyses, then calls [`write_report`]. Every output file is written under a
 //! temporary name and renamed when complete.
 
+pub mod campaign;
+pub mod campaign_markdown;
 pub mod cosim;
 pub mod data;
 pub mod decisions;

@@ -381,6 +381,7 @@ fn synthetic() -> Reproduction {
             algorithm: "gauss-seidel".into(),
             notes: vec!["SYNTHETIC DATA".into()],
         },
+        campaigns: Default::default(),
     }
 }
 

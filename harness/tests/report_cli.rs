@@ -1,6 +1,7 @@
 //! `spine-cosim reproduce` as a user runs it (the real binary): without FMUs it runs the statics
 //! only and says so; with the packaged FMUs it runs every experiment, and its verdicts are those
-//! of the checked-in `results/summary.json`.
+//! of the checked-in `results/summary.json`. The long campaigns' sections are read from the
+//! directories given.
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -17,6 +18,10 @@ fn reproduce_without_fmus_writes_the_statics_report_and_says_what_did_not_run() 
         .arg(out.path())
         .arg("--dist")
         .arg(&dist)
+        .arg("--envelope")
+        .arg(repo_root().join("results/envelope"))
+        .arg("--studies")
+        .arg(out.path().join("no-studies-here"))
         .output()
         .unwrap();
     let stdout = String::from_utf8_lossy(&run.stdout);
@@ -34,6 +39,14 @@ fn reproduce_without_fmus_writes_the_statics_report_and_says_what_did_not_run() 
     assert!(
         md.contains("co-simulations not run: missing"),
         "provenance names the missing FMUs"
+    );
+    assert!(
+        md.contains("| 1 | NeuroFuzzyController | jacobi | "),
+        "the envelope campaign's tables are read from --envelope"
+    );
+    assert!(
+        md.contains("no-studies-here/report.md` is missing (run `cargo xtask study`)"),
+        "a missing studies directory is one line"
     );
     assert!(out.path().join("summary.json").is_file());
     assert!(

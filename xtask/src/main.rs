@@ -1,8 +1,9 @@
-//! `cargo xtask dist | reproduce | test | msrv | study | fuzz`: build and package the FMUs, run everything.
+//! `cargo xtask dist | reproduce | test | msrv | study | envelope | fuzz`: build and package the FMUs, run everything.
 //!
 //! `cargo xtask` is an alias (see `.cargo/config.toml`) for `cargo run --quiet --package xtask --`.
 
 mod dist;
+mod envelope;
 mod fmus;
 mod fuzz;
 #[cfg(test)]
@@ -37,6 +38,10 @@ commands:
                     an illegal call accepted)
   study [--quick]   the shipped parameter studies on Dask (Table 3 band, Sobol' sensitivity) into
                     results/studies/ (--quick: shrunken, into target/studies-quick/)
+  envelope [--order jacobi|gauss-seidel]
+                    the robustness envelope campaign (every bound by bisection for cases 1-5 x
+                    both controllers, both exchange orders unless one is given; the pre-activation
+                    sweeps; the figure) into results/envelope/, which the report reads (long)
   help              this text";
 
 fn main() -> ExitCode {
@@ -48,6 +53,7 @@ fn main() -> ExitCode {
         ["test"] => test_suite::run(),
         ["msrv"] => msrv::run().map(|note| println!("xtask: {note}")),
         ["study", rest @ ..] => study::run(rest),
+        ["envelope", rest @ ..] => envelope::run(rest),
         ["fuzz", rest @ ..] => fuzz::run(rest),
         ["help"] | ["--help"] | ["-h"] => {
             println!("{USAGE}");

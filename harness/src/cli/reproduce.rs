@@ -4,7 +4,8 @@
 //! Runs the analyses that need no FMU (statics of cases 1-5 with stability eigenvalues, mesh
 //! refinement and passive force of case 3), then, when the FMUs are in `--dist`, the
 //! co-simulations (cases 1-5 with both controllers, uncontrolled runs, the case-2 load sweep, the
-//! Fig. 7 perturbation).
+//! Fig. 7 perturbation). The long campaigns (the robustness envelope, the parameter studies) are
+//! not run: their results are read from their directories into the report.
 
 use std::io::Write;
 use std::path::PathBuf;
@@ -13,6 +14,7 @@ use std::time::Instant;
 use anyhow::Context;
 use clap::Args;
 
+use crate::report::campaign::Campaigns;
 use crate::report::cosim::{
     CosimSettings, DETAILED_RECORD_INTERVAL_S, FmuPaths, RECORD_INTERVAL_S, run_cosim, steps_per,
 };
@@ -44,6 +46,14 @@ pub struct ReproduceArgs {
     /// |e| < 0.01 mm, peak muscle force and the perturbation verdict per cell).
     #[arg(long)]
     pub skip_mass_step_study: bool,
+    /// Directory of the robustness envelope campaign (`cargo xtask envelope`), read into the
+    /// report's "Robustness envelope" section; nothing there is run.
+    #[arg(long, value_name = "DIR", default_value = "results/envelope")]
+    pub envelope: PathBuf,
+    /// Directory of the shipped parameter studies (`cargo xtask study`), whose `report.md` is
+    /// the report's "Parameter studies" section.
+    #[arg(long, value_name = "DIR", default_value = "results/studies")]
+    pub studies: PathBuf,
 }
 
 /// `NAME=VALUE` → (name, value).
@@ -87,6 +97,9 @@ pub fn run(args: &ReproduceArgs, out: &mut dyn Write) -> anyhow::Result<()> {
             missing.join(", ")
         ));
     }
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("creating the output directory {}", args.out.display()))?;
+    rep.campaigns = Campaigns::read(&args.envelope, &args.studies, &args.out);
     rep.info.wall_time_s = Some(started.elapsed().as_secs_f64());
     rep.info
         .notes

@@ -360,6 +360,9 @@ pub struct Reproduction {
     pub decisions: Vec<ModellingDecision>,
     /// Provenance.
     pub info: RunInfo,
+    /// The long campaigns' results read back for the report (not part of the summary).
+    #[serde(skip)]
+    pub campaigns: super::campaign::Campaigns,
 }
 
 impl Reproduction {

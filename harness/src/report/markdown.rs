@@ -3,6 +3,7 @@
 
 use std::fmt::Write;
 
+use super::campaign_markdown;
 use super::data::{
     CASES, ControllerKind, MUSCLES, NODES, Reproduction, SEGMENTS, SteadyState, Variation,
 };
@@ -12,7 +13,7 @@ use super::stats::rmse;
 use super::verdict::{Verdict, level_forces, sweep_fits};
 
 /// Headings of the report's sections, in order; tests check that each is present.
-pub const SECTIONS: [&str; 15] = [
+pub const SECTIONS: [&str; 17] = [
     "## Verdicts",
     "## Table 3: segment loads",
     "## Muscle-force differences: RMSE and sums",
@@ -25,6 +26,8 @@ pub const SECTIONS: [&str; 15] = [
     "## Physical dynamics: vertebra mass × exchange step",
     "## Stability eigenvalues",
     "## Mesh refinement and passive force (case 3)",
+    super::campaign_markdown::ENVELOPE_HEADING,
+    super::campaign_markdown::STUDIES_HEADING,
     "## Why ours differ from the paper",
     "## Modelling decisions",
     "## Provenance",
@@ -122,6 +125,8 @@ pub fn render(rep: &Reproduction, verdicts: &[Verdict], figures: &[FigureOutcome
     dynamics_section(&mut o, rep);
     stability_section(&mut o, rep);
     variations_section(&mut o, rep);
+    campaign_markdown::envelope_section(&mut o, rep.campaigns.envelope.as_ref());
+    campaign_markdown::studies_section(&mut o, rep.campaigns.studies.as_ref());
     reasons_section(&mut o);
     decisions_section(&mut o, rep);
     provenance_section(&mut o, rep);
@@ -812,12 +817,12 @@ fn reasons_section(o: &mut String) {
          - **Passive force.** With l0 = the initial length, the paper's Eq. 4 puts some 40 N in every \
          muscle at rest (~290 N more compression at L5-S1), which Table 3 does not show; it is off by \
          default, and the section above shows what it changes.\n",
-        SECTIONS[12]
+        SECTIONS[14]
     );
 }
 
 fn decisions_section(o: &mut String, rep: &Reproduction) {
-    let _ = writeln!(o, "{}\n", SECTIONS[13]);
+    let _ = writeln!(o, "{}\n", SECTIONS[15]);
     if rep.decisions.is_empty() {
         let _ = writeln!(o, "No parameter values were recorded.\n");
         return;
@@ -838,7 +843,7 @@ fn decisions_section(o: &mut String, rep: &Reproduction) {
 }
 
 fn provenance_section(o: &mut String, rep: &Reproduction) {
-    let _ = writeln!(o, "{}\n", SECTIONS[14]);
+    let _ = writeln!(o, "{}\n", SECTIONS[16]);
     let _ = writeln!(
         o,
         "- wall time of the reproduction: {}\n- co-simulation algorithm: {}",
