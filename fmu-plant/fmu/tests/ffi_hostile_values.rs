@@ -121,10 +121,12 @@ fn every_parameter_declares_both_bounds_and_positive_ones_exclude_zero() {
     }
 }
 
-/// One parameter at a declared bound, the others at their defaults: the value is accepted when set,
-/// and initialisation and three steps then either succeed with finite outputs or fail with a logged
-/// reason (a combination can still violate a derived bound such as E = EI / I), never fmi2OK with a
-/// non-finite output.
+/// One parameter at a bound of its range, the others at their defaults: the value is accepted when
+/// set, and initialisation and three steps then either succeed with finite outputs or fail with a
+/// logged reason (a combination can still violate a derived bound such as E = EI / I), never fmi2OK
+/// with a non-finite output. A Real parameter that declares no bound may be set to any f64, so the
+/// test takes -f64::MAX or f64::MAX for it (before the bounds were declared, the first case to fail
+/// here was muscle.origin_distance = f64::MAX: a NaN muscle force under fmi2OK).
 #[test]
 fn every_parameter_at_either_declared_bound_gives_finite_outputs_or_a_reason() {
     let (mut cases, mut stepped_all) = (0, 0);
@@ -132,10 +134,12 @@ fn every_parameter_at_either_declared_bound_gives_finite_outputs_or_a_reason() {
         if v.causality != Causality::Parameter {
             continue;
         }
-        let (Some(lo), Some(hi)) = (v.min, v.max) else {
-            continue;
+        let bounds: Vec<f64> = match v.ty {
+            ScalarType::Real => vec![v.min.unwrap_or(f64::MIN), v.max.unwrap_or(f64::MAX)],
+            ScalarType::Integer => [v.min, v.max].into_iter().flatten().collect(),
+            ScalarType::Boolean | ScalarType::String => continue,
         };
-        for x in [lo, hi] {
+        for x in bounds {
             let context = format!("{} (vr {}) = {x:e}", v.name, v.vr);
             let i = in_initialisation(0.0);
             let set = match v.ty {
