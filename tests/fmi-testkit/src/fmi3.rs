@@ -11,7 +11,7 @@ use fmi_export::Model;
 use fmi_export::fmi3::abi::*;
 use fmi_export::lifecycle::Lifecycle;
 use std::cell::Cell;
-use std::ffi::{CStr, CString, c_char};
+use std::ffi::CString;
 use std::sync::Mutex;
 
 /// The FMI 3.0 functions the kit calls, bound from one library.
@@ -152,32 +152,16 @@ impl Fmu3 {
     }
 }
 
+/// The recording `logMessage`: the instance environment is the instance's [`Log`].
 unsafe extern "C" fn record(
     env: fmi3InstanceEnvironment,
     status: fmi3Status,
     category: fmi3String,
     message: fmi3String,
 ) {
-    let text = |p: *const c_char| {
-        if p.is_null() {
-            String::new()
-        } else {
-            // SAFETY: the FMU passes NUL-terminated strings.
-            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
-        }
-    };
-    if env.is_null() {
-        return;
-    }
-    // SAFETY: the environment is the address of a `Log` that outlives the instance.
-    let log = unsafe { &*(env as *const Log) };
-    if let Ok(mut v) = log.lock() {
-        v.push(Message {
-            status,
-            category: text(category),
-            text: text(message),
-        });
-    }
+    // SAFETY: the environment is the address of a `Log` that outlives the instance, and the FMU
+    // passes NUL-terminated strings.
+    unsafe { crate::log::record_in(env, status, category, message) }
 }
 
 /// One FMI 3.0 instance with its recorded log; freed on drop.

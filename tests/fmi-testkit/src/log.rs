@@ -25,6 +25,21 @@ unsafe extern "C" fn record(
     category: fmi2String,
     message: fmi2String,
 ) {
+    // SAFETY: as `record_in`'s contract, which the FMU's logger calls meet.
+    unsafe { record_in(env, status, category, message) }
+}
+
+/// Appends one message to the [`Log`] at `env` (nothing if `env` is NULL).
+///
+/// # Safety
+/// `env` is NULL or the address of a live [`Log`]; `category` and `message` are NULL or
+/// NUL-terminated.
+pub(crate) unsafe fn record_in(
+    env: *mut std::ffi::c_void,
+    status: u32,
+    category: *const c_char,
+    message: *const c_char,
+) {
     let text = |p: *const c_char| {
         if p.is_null() {
             String::new()

@@ -155,51 +155,14 @@ macro_rules! ffi_batteries {
         }
 
         #[test]
-        fn nan_and_infinite_values_never_give_non_finite_outputs() {
-            $crate::battery::non_finite_values(fmu(), &$scenario);
-        }
-
-        #[test]
-        fn absurd_steps_are_refused_and_extreme_inputs_never_give_non_finite_outputs() {
-            let max_step_s =
-                <$model as $crate::fmi_export::Model>::info().max_communication_step_size_s;
-            $crate::battery::absurd_steps(fmu(), &$scenario, max_step_s);
-        }
-
-        #[test]
-        fn instances_in_threads_do_not_interfere() {
-            $crate::battery::threads(fmu(), &$scenario);
-        }
-
-        #[test]
-        fn saved_states_continue_bit_identically() {
-            $crate::battery::states(fmu(), &$scenario);
-        }
-
-        #[test]
         fn the_library_exports_exactly_the_fmi2_functions() {
             $crate::battery::exports_exactly_the_fmi2_functions(&$crate::library_path($crate_name));
         }
+
+        $crate::ffi_batteries!(@both $model, $scenario);
     };
-}
-
-/// [`ffi_batteries!`] for an FMI 3.0 FMU crate `$crate_name` (underscored) whose model is `$model`:
-/// a `fn fmu() -> &'static Fmu3` loading its library once, and one `#[test]` per battery that runs
-/// in both versions: the illegal call sequences, NaN and infinite values, absurd steps, instances
-/// in threads, FMU-state round trips in this process and restored in another one.
-#[macro_export]
-macro_rules! ffi_batteries3 {
-    ($crate_name:literal, $model:ty, $scenario:expr) => {
-        fn fmu() -> &'static $crate::Fmu3 {
-            static FMU: ::std::sync::OnceLock<$crate::Fmu3> = ::std::sync::OnceLock::new();
-            FMU.get_or_init(|| $crate::Fmu3::load::<$model>($crate_name))
-        }
-
-        #[test]
-        fn illegal_call_sequences_are_refused_with_a_reason_and_reset_recovers() {
-            $crate::battery::illegal_sequences(fmu(), &$scenario);
-        }
-
+    // The batteries of both versions, over the `fmu()` of the caller.
+    (@both $model:ty, $scenario:expr) => {
         #[test]
         fn nan_and_infinite_values_never_give_non_finite_outputs() {
             $crate::battery::non_finite_values(fmu(), &$scenario);
@@ -230,5 +193,26 @@ macro_rules! ffi_batteries3 {
                 "a_serialized_state_restores_bit_identically_in_another_process",
             );
         }
+    };
+}
+
+/// [`ffi_batteries!`] for an FMI 3.0 FMU crate `$crate_name` (underscored) whose model is `$model`:
+/// a `fn fmu() -> &'static Fmu3` loading its library once, and one `#[test]` per battery that runs
+/// in both versions: the illegal call sequences, NaN and infinite values, absurd steps, instances
+/// in threads, FMU-state round trips in this process and restored in another one.
+#[macro_export]
+macro_rules! ffi_batteries3 {
+    ($crate_name:literal, $model:ty, $scenario:expr) => {
+        fn fmu() -> &'static $crate::Fmu3 {
+            static FMU: ::std::sync::OnceLock<$crate::Fmu3> = ::std::sync::OnceLock::new();
+            FMU.get_or_init(|| $crate::Fmu3::load::<$model>($crate_name))
+        }
+
+        #[test]
+        fn illegal_call_sequences_are_refused_with_a_reason_and_reset_recovers() {
+            $crate::battery::illegal_sequences(fmu(), &$scenario);
+        }
+
+        $crate::ffi_batteries!(@both $model, $scenario);
     };
 }
