@@ -1,6 +1,6 @@
 //! Everything the other tests need is there: every FMU the repository ships packaged by
 //! `cargo xtask dist`, the Python venv with the independent importers (fmpy, libcosimpy) and
-//! pythonfmu, the official FMI 2.0 headers, and the release `spine-cosim`.
+//! exporters (pythonfmu, pythonfmu3), the official FMI 2.0 headers, and the release `spine-cosim`.
 //!
 //! Under `SPINE_REQUIRE_ALL=1` (as `cargo xtask test` runs it) a missing piece fails this test,
 //! naming every one; otherwise the test lists what the other tests will skip.
@@ -12,7 +12,7 @@ use test_support::dist::{self, SHIPPED_FMUS};
 use test_support::missing;
 
 /// The Python modules the suite imports to load our FMUs in other tools or to build FMUs.
-const PYTHON_MODULES: [&str; 3] = ["fmpy", "libcosimpy", "pythonfmu"];
+const PYTHON_MODULES: [&str; 4] = ["fmpy", "libcosimpy", "pythonfmu", "pythonfmu3"];
 
 fn problems_with_dist() -> Vec<String> {
     let dir = dist::dist_dir();

@@ -11,7 +11,7 @@ use crate::{process, workspace};
 /// The modules every test, the reproduction script and the parameter studies import (Dask
 /// distributed with its LocalCluster, SALib's Sobol' sampler and analyser, scipy for the band's
 /// fit); checked after installing and before reusing a venv.
-const IMPORT_CHECK: &str = "import fmpy, libcosimpy, pythonfmu, numpy, pytest, matplotlib; \
+const IMPORT_CHECK: &str = "import fmpy, libcosimpy, pythonfmu, pythonfmu3, numpy, pytest, matplotlib; \
     from libcosimpy.CosimExecution import CosimExecution; \
     from fmpy.validation import validate_fmu; \
     import dask, distributed; from distributed import Client, LocalCluster; \
@@ -199,6 +199,7 @@ mod tests {
             "fmpy",
             "libcosimpy",
             "pythonfmu",
+            "pythonfmu3",
             "numpy",
             "pytest",
             "matplotlib",
