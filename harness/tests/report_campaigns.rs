@@ -5,7 +5,7 @@
 
 use std::path::Path;
 
-use harness::report::campaign::{BOUNDS, CONTROLLERS, Campaigns, bound_file};
+use harness::report::campaign::{BOUNDS, CONTROLLERS, Campaigns, ORDERS, bound_file};
 use harness::report::campaign_markdown::{ENVELOPE_HEADING, STUDIES_HEADING, bracket_gap};
 use harness::report::{Reproduction, write_report};
 use test_support::repo_root;
@@ -55,9 +55,9 @@ fn the_checked_in_campaigns_are_in_the_report_with_every_bound_and_their_figures
     let envelope = section(&md, ENVELOPE_HEADING);
     for b in BOUNDS {
         assert!(envelope.contains(&format!("### {} ({})", b.title, b.unit)));
-        for c in CONTROLLERS {
+        for (c, o) in CONTROLLERS.iter().flat_map(|c| ORDERS.map(|o| (c, o))) {
             for case in 1..=5 {
-                let row = format!("| {case} | {c} | jacobi | ");
+                let row = format!("| {case} | {c} | {o} | ");
                 assert!(
                     envelope.lines().any(|l| l.starts_with(&row)),
                     "no row {row} under {}",
@@ -92,8 +92,8 @@ fn every_checked_in_bound_is_bracketed_within_five_percent() {
     );
     let envelope = campaigns.envelope.unwrap();
     for b in BOUNDS {
-        for c in CONTROLLERS {
-            let read = envelope.bound(b.key, c, "jacobi").unwrap();
+        for (c, o) in CONTROLLERS.iter().flat_map(|c| ORDERS.map(|o| (c, o))) {
+            let read = envelope.bound(b.key, c, o).unwrap();
             let run = read
                 .contents
                 .as_ref()

@@ -101,6 +101,13 @@ fn shortened(text: &str, chars: usize) -> String {
     }
 }
 
+/// A run's verdict line for a table cell: from where the plant says it became unstable, when it
+/// did (the importer's and the FMU's wrapping before it say nothing more), shortened to `chars`.
+fn verdict_cell(detail: &str, chars: usize) -> String {
+    let from = detail.rfind("unstable at t = ").unwrap_or(0);
+    escaped(&shortened(&detail[from..], chars))
+}
+
 fn finding_label(f: Finding) -> &'static str {
     match f {
         Finding::Bracketed => "bracketed",
@@ -163,9 +170,7 @@ fn bound_row(r: &BoundRun, s: &CaseSearch) -> String {
     let failing = e
         .smallest_failing
         .and_then(|f| e.probes.iter().find(|p| p.value == f))
-        .map_or(String::new(), |p| {
-            escaped(&shortened(&p.detail, DETAIL_CHARS))
-        });
+        .map_or(String::new(), |p| verdict_cell(&p.detail, DETAIL_CHARS));
     format!(
         "| {} | {} | {} | {} | {} | {} | {} | {} |",
         s.case,
@@ -278,7 +283,7 @@ fn preactivation(o: &mut String, c: &EnvelopeCampaign) {
                         let verdict = if r.passed {
                             "converged".to_string()
                         } else {
-                            format!("no: {}", escaped(&shortened(&r.detail, 80)))
+                            format!("no: {}", verdict_cell(&r.detail, 80))
                         };
                         let n = |v: Option<f64>, p: usize| {
                             v.map_or("—".into(), |v| format!("{v:.p$}"))
@@ -340,7 +345,7 @@ fn provenance(o: &mut String, c: &EnvelopeCampaign) {
                 .ok()
                 .map(|s| (&r.file, &s.order, &s.provenance))
         }));
-    let mut notes = Vec::new();
+    let mut notes: Vec<(String, Vec<String>)> = Vec::new();
     for (file, order, p) in rows {
         *total.entry(order.clone()).or_default() += p.wall_s;
         let fmus: Vec<String> = p
@@ -362,7 +367,10 @@ fn provenance(o: &mut String, c: &EnvelopeCampaign) {
             fmus.join(", ")
         );
         if let Some(n) = &p.note {
-            notes.push(format!("- `{file}`: {n}"));
+            match notes.iter_mut().find(|(text, _)| text == n) {
+                Some((_, files)) => files.push(file.clone()),
+                None => notes.push((n.clone(), vec![file.clone()])),
+            }
         }
     }
     let _ = writeln!(o);
@@ -374,8 +382,9 @@ fn provenance(o: &mut String, c: &EnvelopeCampaign) {
             s / 60.0
         );
     }
-    for n in notes {
-        let _ = writeln!(o, "{n}");
+    for (note, files) in notes {
+        let files: Vec<String> = files.iter().map(|f| format!("`{f}`")).collect();
+        let _ = writeln!(o, "- {}: {note}.", files.join(", "));
     }
     let _ = writeln!(o);
 }
@@ -440,6 +449,14 @@ mod tests {
         assert_eq!(significant(12409.3776, 4), "12409");
         assert_eq!(significant(0.1219, 4), "0.1219");
         assert_eq!(significant(2.0e-6, 4), "2.000e-6");
+    }
+
+    #[test]
+    fn an_unstable_run_is_told_from_where_the_plant_says_so() {
+        let d = "run stopped: plant stopped the run at t = 1.1596 s with fmi2Discard: fmi2DoStep: the \
+                 spine became unstable, the simulation must stop: unstable at t = 1.1597 s: node L4";
+        assert_eq!(verdict_cell(d, 80), "unstable at t = 1.1597 s: node L4");
+        assert_eq!(verdict_cell("peak |e| 2.5 mm", 80), "peak \\|e\\| 2.5 mm");
     }
 
     #[test]
