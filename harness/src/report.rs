@@ -18,6 +18,7 @@ pub mod json;
 pub mod markdown;
 pub mod reference;
 pub mod run;
+pub mod schedule;
 pub mod stats;
 pub mod verdict;
 

@@ -1,7 +1,7 @@
 //! The co-simulation experiments of the reproduction, through the master and the built FMUs:
 //! controlled runs of cases 1-5 with both controllers, uncontrolled runs (the plant alone, all
-//! activations at their start value 0), and the case-2 load sweep. Runs go in parallel (rayon)
-//! with a progress bar.
+//! activations at their start value 0), and the case-2 load sweep. Runs go in parallel (rayon),
+//! the longest first, with a progress bar.
 //!
 //! The Fig. 7 perturbation changes the plant input `load.L1.extra` during a run: [`perturbation`]
 //! steps the master one communication step at a time and sets the load in between.
@@ -10,7 +10,6 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use fmu_plant::PlantParams;
-use rayon::prelude::*;
 
 use super::data::{
     CASES, ControlledFailure, ControllerKind, ModellingDecision, PerturbationRun, Reproduction,
@@ -376,6 +375,25 @@ enum Task {
     Uncontrolled(u8),
     Sweep(f64),
     Perturbation,
+    /// A cell of the mass × step study: configuration index, step (s).
+    Cell(usize, f64),
+}
+
+impl Task {
+    /// The estimated cost: communication steps if the run goes to its end, a PidController
+    /// step ~0.6 of a NeuroFuzzyController one and the plant alone ~0.5 (measured: 0.3-0.6 s
+    /// against 0.6-1.0 s of CPU for 20 s at 0.1 ms). An uncontrolled run stops within ~1 s.
+    fn cost(&self, s: &CosimSettings) -> f64 {
+        let steps = |t: f64| t / s.step_s;
+        let perturbed = s.stop_s + s.perturbation_duration_s + s.perturbation_tail_s;
+        match *self {
+            Task::Controlled(_, ControllerKind::NeuroFuzzy) | Task::Sweep(_) => steps(s.stop_s),
+            Task::Controlled(_, ControllerKind::Pid) => 0.6 * steps(s.stop_s),
+            Task::Uncontrolled(_) => 0.5 * steps(s.stop_s.min(1.0)),
+            Task::Perturbation => steps(perturbed),
+            Task::Cell(_, h) => super::dynamics::cell_steps(s, h),
+        }
+    }
 }
 
 enum Done {
@@ -387,10 +405,12 @@ enum Done {
     Uncontrolled(u8, Result<super::data::UncontrolledRun, RunFailure>),
     Sweep(SweepPoint),
     Perturbation(Box<Result<PerturbationRun, RunFailure>>),
+    Cell(usize, super::dynamics::Cell),
 }
 
-/// Runs every co-simulation experiment in parallel and fills those parts of `rep`, plus the
-/// controllers' parameters as decisions.
+/// Runs every co-simulation experiment (and the cells of the mass × step study) in parallel,
+/// the longest first, and fills those parts of `rep`, plus the controllers' parameters as
+/// decisions.
 pub fn run_cosim(rep: &mut Reproduction, paths: &FmuPaths, s: &CosimSettings) {
     let mut tasks: Vec<Task> = Vec::new();
     for c in CASES {
@@ -400,10 +420,15 @@ pub fn run_cosim(rep: &mut Reproduction, paths: &FmuPaths, s: &CosimSettings) {
     }
     tasks.push(Task::Perturbation);
     tasks.extend(s.sweep_loads_n.iter().map(|&p| Task::Sweep(p)));
+    if let Some(grid) = &s.dynamics {
+        let cells = super::dynamics::cell_tasks(grid);
+        tasks.extend(cells.into_iter().map(|(i, h)| Task::Cell(i, h)));
+    }
     let bar = progress_bar(tasks.len() as u64, "co-simulations");
-    let done: Vec<Done> = tasks
-        .par_iter()
-        .map(|t| {
+    let done: Vec<Done> = super::schedule::longest_first(
+        &tasks,
+        |t| t.cost(s),
+        |t| {
             let d = match *t {
                 Task::Controlled(c, k) => {
                     Done::Controlled(c, k, controlled(paths, s, c, k).map(Box::new))
@@ -411,17 +436,22 @@ pub fn run_cosim(rep: &mut Reproduction, paths: &FmuPaths, s: &CosimSettings) {
                 Task::Uncontrolled(c) => Done::Uncontrolled(c, uncontrolled(paths, s, c)),
                 Task::Sweep(p) => Done::Sweep(sweep_point(paths, s, p)),
                 Task::Perturbation => Done::Perturbation(Box::new(perturbation(paths, s))),
+                Task::Cell(i, h) => match &s.dynamics {
+                    Some(grid) => Done::Cell(i, super::dynamics::run_cell(paths, s, grid, i, h)),
+                    None => unreachable!("cells are tasks only with a grid"),
+                },
             };
             bar.inc(1);
             d
-        })
-        .collect();
+        },
+    );
     bar.finish_and_clear();
     let mut sweep = super::data::LoadSweep {
         case: 2,
         controller: Some(ControllerKind::NeuroFuzzy),
         points: vec![],
     };
+    let mut cells = Vec::new();
     for d in done {
         match d {
             Done::Controlled(_, _, Ok(run)) => rep.controlled.push(*run),
@@ -439,6 +469,7 @@ pub fn run_cosim(rep: &mut Reproduction, paths: &FmuPaths, s: &CosimSettings) {
                 .push(format!("uncontrolled case {case} could not run: {f}")),
             Done::Sweep(p) => sweep.points.push(p),
             Done::Perturbation(p) => rep.perturbation = Some(*p),
+            Done::Cell(i, cell) => cells.push((i, cell)),
         }
     }
     sweep
@@ -446,7 +477,7 @@ pub fn run_cosim(rep: &mut Reproduction, paths: &FmuPaths, s: &CosimSettings) {
         .sort_by(|a, b| a.load_l1_n.total_cmp(&b.load_l1_n));
     rep.sweep = Some(sweep);
     if let Some(grid) = &s.dynamics {
-        rep.dynamics = Some(super::dynamics::run_study(paths, s, grid));
+        rep.dynamics = Some(super::dynamics::study(s, grid, &cells));
     }
     for (variable, value) in &s.plant_overrides {
         rep.decisions.push(ModellingDecision {

@@ -6,11 +6,10 @@
 //! 0.01 mm at the stop time, no level co-activated), the peak |e|, the time from which |e| stays
 //! below 0.01 mm and the peak muscle force; from the rest, the perturbation's peak |e| against
 //! the paper's 2 mm. Per mass, the largest grid step that converged. Metrics stream from the
-//! rows (every 1 ms), so fine steps cost no memory. Cells run in parallel.
+//! rows (every 1 ms), so fine steps cost no memory. Cells run in parallel, the longest first.
 
 use std::sync::Arc;
 
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use fmi_master::fmi::NullSink;
@@ -264,21 +263,36 @@ fn failure_of(e: MasterError, t: f64) -> RunFailure {
     }
 }
 
-/// Runs every cell of `grid` in parallel.
-pub fn run_study(paths: &FmuPaths, s: &CosimSettings, grid: &DynamicsGrid) -> DynamicsStudy {
-    let tasks: Vec<(usize, f64)> = grid
-        .configurations
+/// The cells of `grid` as (configuration index, step s), in grid order.
+pub fn cell_tasks(grid: &DynamicsGrid) -> Vec<(usize, f64)> {
+    grid.configurations
         .iter()
         .enumerate()
         .flat_map(|(i, c)| c.steps_s.iter().map(move |&h| (i, h)))
-        .collect();
-    let done: Vec<(usize, Cell)> = tasks
-        .par_iter()
-        .map(|&(i, h)| {
-            let figures = cell(paths, s, &grid.configurations[i], &grid.criteria, h);
-            (i, Cell { step_s: h, figures })
-        })
-        .collect();
+        .collect()
+}
+
+/// The number of communication steps of a cell at `step_s` if it runs to its end (its cost).
+pub fn cell_steps(s: &CosimSettings, step_s: f64) -> f64 {
+    (s.stop_s + s.perturbation_duration_s + s.perturbation_tail_s) / step_s
+}
+
+/// Runs the cell of configuration `i` of `grid` at `step_s`.
+pub fn run_cell(
+    paths: &FmuPaths,
+    s: &CosimSettings,
+    grid: &DynamicsGrid,
+    i: usize,
+    step_s: f64,
+) -> Cell {
+    Cell {
+        step_s,
+        figures: cell(paths, s, &grid.configurations[i], &grid.criteria, step_s),
+    }
+}
+
+/// The study of `grid` from its cells, each with its configuration's index (any order).
+pub fn study(s: &CosimSettings, grid: &DynamicsGrid, done: &[(usize, Cell)]) -> DynamicsStudy {
     let configurations = grid
         .configurations
         .iter()
@@ -303,4 +317,15 @@ pub fn run_study(paths: &FmuPaths, s: &CosimSettings, grid: &DynamicsGrid) -> Dy
         criteria: grid.criteria,
         configurations,
     }
+}
+
+/// Runs every cell of `grid` in parallel, the longest first.
+pub fn run_study(paths: &FmuPaths, s: &CosimSettings, grid: &DynamicsGrid) -> DynamicsStudy {
+    let tasks = cell_tasks(grid);
+    let cells = super::schedule::longest_first(
+        &tasks,
+        |&(_, h)| cell_steps(s, h),
+        |&(i, h)| (i, run_cell(paths, s, grid, i, h)),
+    );
+    study(s, grid, &cells)
 }
