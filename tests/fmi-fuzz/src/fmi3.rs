@@ -9,131 +9,58 @@ use crate::driver::{
 use crate::ops::{DependencyCount, Instantiation, NullArray, Op, StatusFunction, Unsupported};
 use crate::target::Version;
 use anyhow::{Context, Result};
+use fmi_export::fmi3::abi::*;
 use fmi_export::fmi3::lifecycle::Call3;
 use fmi_export::lifecycle::Lifecycle;
 use fmi_testkit::{FmuState, Message};
-use std::ffi::{CStr, CString, c_char, c_int, c_void};
+use std::ffi::{CStr, CString, c_char};
 use std::path::Path;
 use std::sync::Mutex;
 
-type Instance = *mut c_void;
-type Env = *mut c_void;
-type State = *mut c_void;
-type Vr = u32;
-type LogMessage = Option<unsafe extern "C" fn(Env, Status, *const c_char, *const c_char)>;
-type InstantiateCs = unsafe extern "C" fn(
-    *const c_char,
-    *const c_char,
-    *const c_char,
-    bool,
-    bool,
-    bool,
-    bool,
-    *const Vr,
-    usize,
-    Env,
-    LogMessage,
-    *const c_void,
-) -> Instance;
-type InstantiateMe = unsafe extern "C" fn(
-    *const c_char,
-    *const c_char,
-    *const c_char,
-    bool,
-    bool,
-    Env,
-    LogMessage,
-) -> Instance;
-type InstantiateSe = unsafe extern "C" fn(
-    *const c_char,
-    *const c_char,
-    *const c_char,
-    bool,
-    bool,
-    Env,
-    LogMessage,
-    *const c_void,
-    *const c_void,
-    *const c_void,
-) -> Instance;
-type Plain = unsafe extern "C" fn(Instance) -> Status;
-type Get<T> = unsafe extern "C" fn(Instance, *const Vr, usize, *mut T, usize) -> Status;
-type Set<T> = unsafe extern "C" fn(Instance, *const Vr, usize, *const T, usize) -> Status;
-type Derivative = unsafe extern "C" fn(
-    Instance,
-    *const Vr,
-    usize,
-    *const Vr,
-    usize,
-    *const f64,
-    usize,
-    *mut f64,
-    usize,
-) -> Status;
+type Instance = fmi3Instance;
+type Env = fmi3InstanceEnvironment;
+type State = fmi3FMUState;
+type Vr = fmi3ValueReference;
 
-/// The `fmi3*` functions the driver calls, from one shared library (kept loaded while bound).
+/// The `fmi3*` functions the driver calls, from one shared library (kept loaded while bound), each
+/// of the export layer's type of the standard's function (checked against `fmi3Functions.h`).
+/// Boolean outputs are read as bytes: a C `bool` other than 0 or 1 is a finding, not a Rust `bool`.
 pub struct Api3 {
     _library: libloading::Library,
-    instantiate_co_simulation: InstantiateCs,
-    instantiate_model_exchange: InstantiateMe,
-    instantiate_scheduled_execution: InstantiateSe,
-    free_instance: unsafe extern "C" fn(Instance),
-    set_debug_logging: unsafe extern "C" fn(Instance, bool, usize, *const *const c_char) -> Status,
-    enter_initialization_mode: unsafe extern "C" fn(Instance, bool, f64, f64, bool, f64) -> Status,
-    exit_initialization_mode: Plain,
-    terminate: Plain,
-    reset: Plain,
-    enter_event_mode: Plain,
-    enter_configuration_mode: Plain,
-    get_float64: Get<f64>,
-    set_float64: Set<f64>,
-    get_int32: Get<i32>,
-    set_int32: Set<i32>,
-    get_boolean: Get<u8>,
-    set_boolean: Set<bool>,
-    get_string: Get<*const c_char>,
-    set_string: Set<*const c_char>,
-    get_float32: Get<f32>,
-    get_clock: unsafe extern "C" fn(Instance, *const Vr, usize, *mut u8) -> Status,
-    get_number_of_variable_dependencies: unsafe extern "C" fn(Instance, Vr, *mut usize) -> Status,
-    get_variable_dependencies: unsafe extern "C" fn(
-        Instance,
-        Vr,
-        *mut usize,
-        *mut Vr,
-        *mut usize,
-        *mut c_int,
-        usize,
-    ) -> Status,
-    get_fmu_state: unsafe extern "C" fn(Instance, *mut State) -> Status,
-    set_fmu_state: unsafe extern "C" fn(Instance, State) -> Status,
-    free_fmu_state: unsafe extern "C" fn(Instance, *mut State) -> Status,
-    serialized_fmu_state_size: unsafe extern "C" fn(Instance, State, *mut usize) -> Status,
-    serialize_fmu_state: unsafe extern "C" fn(Instance, State, *mut u8, usize) -> Status,
-    deserialize_fmu_state: unsafe extern "C" fn(Instance, *const u8, usize, *mut State) -> Status,
-    get_directional_derivative: Derivative,
-    get_adjoint_derivative: Derivative,
-    get_output_derivatives:
-        unsafe extern "C" fn(Instance, *const Vr, usize, *const i32, *mut f64, usize) -> Status,
-    update_discrete_states: unsafe extern "C" fn(
-        Instance,
-        *mut u8,
-        *mut u8,
-        *mut u8,
-        *mut u8,
-        *mut u8,
-        *mut f64,
-    ) -> Status,
-    do_step: unsafe extern "C" fn(
-        Instance,
-        f64,
-        f64,
-        bool,
-        *mut u8,
-        *mut u8,
-        *mut u8,
-        *mut f64,
-    ) -> Status,
+    instantiate_co_simulation: fmi3InstantiateCoSimulationFn,
+    instantiate_model_exchange: fmi3InstantiateModelExchangeFn,
+    instantiate_scheduled_execution: fmi3InstantiateScheduledExecutionFn,
+    free_instance: fmi3FreeInstanceFn,
+    set_debug_logging: fmi3SetDebugLoggingFn,
+    enter_initialization_mode: fmi3EnterInitializationModeFn,
+    exit_initialization_mode: fmi3ExitInitializationModeFn,
+    terminate: fmi3TerminateFn,
+    reset: fmi3ResetFn,
+    enter_event_mode: fmi3EnterEventModeFn,
+    enter_configuration_mode: fmi3EnterConfigurationModeFn,
+    get_float64: fmi3GetFloat64Fn,
+    set_float64: fmi3SetFloat64Fn,
+    get_int32: fmi3GetInt32Fn,
+    set_int32: fmi3SetInt32Fn,
+    get_boolean: fmi3GetBooleanFn,
+    set_boolean: fmi3SetBooleanFn,
+    get_string: fmi3GetStringFn,
+    set_string: fmi3SetStringFn,
+    get_float32: fmi3GetFloat32Fn,
+    get_clock: fmi3GetClockFn,
+    get_number_of_variable_dependencies: fmi3GetNumberOfVariableDependenciesFn,
+    get_variable_dependencies: fmi3GetVariableDependenciesFn,
+    get_fmu_state: fmi3GetFMUStateFn,
+    set_fmu_state: fmi3SetFMUStateFn,
+    free_fmu_state: fmi3FreeFMUStateFn,
+    serialized_fmu_state_size: fmi3SerializedFMUStateSizeFn,
+    serialize_fmu_state: fmi3SerializeFMUStateFn,
+    deserialize_fmu_state: fmi3DeserializeFMUStateFn,
+    get_directional_derivative: fmi3GetDirectionalDerivativeFn,
+    get_adjoint_derivative: fmi3GetAdjointDerivativeFn,
+    get_output_derivatives: fmi3GetOutputDerivativesFn,
+    update_discrete_states: fmi3UpdateDiscreteStatesFn,
+    do_step: fmi3DoStepFn,
 }
 
 impl Api3 {
@@ -187,6 +114,12 @@ impl Api3 {
             _library: library,
         })
     }
+}
+
+/// A byte the FMU writes a C `bool` into, as the functions' `bool*` (read back as the byte, since
+/// a value other than 0 or 1 is not a Rust `bool`).
+fn byte(b: &mut u8) -> *mut bool {
+    (b as *mut u8).cast()
 }
 
 /// The messages of one instance; its address is the instance's `instanceEnvironment`.
@@ -262,7 +195,7 @@ impl Functions for Fmi3 {
             Instantiation::NullGuid => std::ptr::null(),
             _ => token.as_ptr(),
         };
-        let logger: LogMessage = match how {
+        let logger: fmi3LogMessageCallback = match how {
             Instantiation::NullCallbacks => None,
             _ => Some(record),
         };
@@ -288,9 +221,9 @@ impl Functions for Fmi3 {
                     logging_on,
                     env,
                     logger,
-                    std::ptr::null(),
-                    std::ptr::null(),
-                    std::ptr::null(),
+                    None,
+                    None,
+                    None,
                 ),
                 _ => (api.instantiate_co_simulation)(
                     name_p,
@@ -304,7 +237,7 @@ impl Functions for Fmi3 {
                     0,
                     env,
                     logger,
-                    std::ptr::null(),
+                    None,
                 ),
             }
         };
@@ -342,7 +275,16 @@ impl Functions for Fmi3 {
                 Op::DoStep { h_s, .. } => {
                     let (mut a, mut b, mut c) = (0u8, 0u8, 0u8);
                     let mut t = 0.0;
-                    (api.do_step)(null, 0.0, *h_s, false, &mut a, &mut b, &mut c, &mut t)
+                    (api.do_step)(
+                        null,
+                        0.0,
+                        *h_s,
+                        false,
+                        byte(&mut a),
+                        byte(&mut b),
+                        byte(&mut c),
+                        &mut t,
+                    )
                 }
                 Op::GetFmuState { .. } => {
                     let mut s: State = std::ptr::null_mut();
@@ -469,7 +411,7 @@ impl FmuInstance for Instance3<'_> {
         let mut b = 7u8;
         // SAFETY: live instance; one value reference, one writable byte (read as raw bytes,
         // since a C bool other than 0 or 1 is not a Rust bool).
-        let status = unsafe { (self.api.get_boolean)(self.c, &vr, 1, &mut b, 1) };
+        let status = unsafe { (self.api.get_boolean)(self.c, &vr, 1, byte(&mut b), 1) };
         let value = match b {
             0 => Ok(false),
             1 => Ok(true),
@@ -547,9 +489,9 @@ impl FmuInstance for Instance3<'_> {
                 current_s,
                 h_s,
                 no_set_prior,
-                &mut event,
-                &mut terminate,
-                &mut early,
+                byte(&mut event),
+                byte(&mut terminate),
+                byte(&mut early),
                 &mut last,
             )
         };
@@ -623,7 +565,7 @@ impl FmuInstance for Instance3<'_> {
         let mut elements = vec![usize::MAX; m.max(1)];
         let mut independents = vec![u32::MAX; m.max(1)];
         let mut independent_elements = vec![usize::MAX; m.max(1)];
-        let mut kinds = vec![-1 as c_int; m.max(1)];
+        let mut kinds: Vec<fmi3DependencyKind> = vec![fmi3DependencyKind::MAX; m.max(1)];
         // SAFETY: live instance; every array holds at least `m` elements.
         let status = unsafe {
             (self.api.get_variable_dependencies)(
@@ -637,7 +579,7 @@ impl FmuInstance for Instance3<'_> {
             )
         };
         if status <= WARNING
-            && let Some(k) = kinds[..m].iter().find(|k| !(0..=5).contains(*k))
+            && let Some(k) = kinds[..m].iter().find(|k| **k > FMI3_DEPENDENT)
         {
             return Some(Err(format!(
                 "{} with the dependency kind {k} (not an fmi3DependencyKind)",
@@ -677,7 +619,7 @@ impl FmuInstance for Instance3<'_> {
                 Unsupported::UpdateDiscreteStates => {
                     let mut b = [7u8; 5];
                     let mut t = 0.0;
-                    let [p0, p1, p2, p3, p4] = b.each_mut().map(|p| p as *mut u8);
+                    let [p0, p1, p2, p3, p4] = b.each_mut().map(byte);
                     (api.update_discrete_states)(c, p0, p1, p2, p3, p4, &mut t)
                 }
                 Unsupported::GetFloat32 => {
@@ -686,7 +628,7 @@ impl FmuInstance for Instance3<'_> {
                 }
                 Unsupported::GetClock => {
                     let mut b = 0u8;
-                    (api.get_clock)(c, &input, 1, &mut b)
+                    (api.get_clock)(c, &input, 1, byte(&mut b))
                 }
                 Unsupported::SetInputDerivatives | Unsupported::CancelStep => return None,
             }
