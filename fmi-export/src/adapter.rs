@@ -16,6 +16,7 @@ use crate::instance::{CallResult, INSTANCE_MAGIC, Instance};
 use crate::lifecycle::Call;
 use crate::logging::{CategoryFilter, Logger};
 use crate::model::{Experiment, Model, ModelError};
+use crate::state_calls;
 use crate::status::Status;
 use std::ffi::{CStr, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -614,18 +615,7 @@ pub(crate) fn foreign_state() -> ModelError {
 /// # Safety
 /// See the module documentation.
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    unsafe {
-        guarded::<M>(c, Call::GetFMUstate, |i| {
-            let slot = state_slot(i, state)?;
-            let snapshot = i.snapshot();
-            if slot.is_null() {
-                *slot = register_state(i, snapshot);
-            } else {
-                *owned_snapshot(i, *slot)? = snapshot;
-            }
-            Ok(Status::Ok)
-        })
-    }
+    unsafe { guarded::<M>(c, Call::GetFMUstate, |i| state_calls::get(i, state)) }
 }
 
 /// `fmi2SetFMUstate`.
@@ -633,13 +623,7 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
 /// # Safety
 /// See the module documentation.
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    unsafe {
-        guarded::<M>(c, Call::SetFMUstate, |i| {
-            let snapshot = owned_snapshot(i, state)?;
-            i.restore(snapshot);
-            Ok(Status::Ok)
-        })
-    }
+    unsafe { guarded::<M>(c, Call::SetFMUstate, |i| state_calls::set(i, state)) }
 }
 
 /// `fmi2FreeFMUstate`: sets `*state` to NULL; NULL or `*state == NULL` is a no-op.
@@ -647,23 +631,7 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> 
 /// # Safety
 /// See the module documentation.
 pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    unsafe {
-        guarded::<M>(c, Call::FreeFMUstate, |i| {
-            if state.is_null() {
-                return Ok(Status::Ok);
-            }
-            let slot = state_slot(i, state)?;
-            if slot.is_null() {
-                return Ok(Status::Ok);
-            }
-            let snapshot = owned_snapshot(i, *slot)?;
-            snapshot.magic = 0;
-            i.fmu_states.remove(&(*slot as usize));
-            drop(Box::from_raw(*slot as *mut Snapshot<M>));
-            *slot = std::ptr::null_mut();
-            Ok(Status::Ok)
-        })
-    }
+    unsafe { guarded::<M>(c, Call::FreeFMUstate, |i| state_calls::free(i, state)) }
 }
 
 /// `fmi2SerializedFMUstateSize`.
@@ -677,10 +645,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
 ) -> fmi2Status {
     unsafe {
         guarded::<M>(c, Call::SerializedFMUstateSize, |i| {
-            let size = output_ref(size, "size")?;
-            let snapshot = owned_snapshot(i, state)?;
-            *size = i.serialize(snapshot).len();
-            Ok(Status::Ok)
+            state_calls::serialized_size(i, state, size)
         })
     }
 }
@@ -697,17 +662,13 @@ pub unsafe fn serialize_fmu_state<M: Model>(
 ) -> fmi2Status {
     unsafe {
         guarded::<M>(c, Call::SerializeFMUstate, |i| {
-            let snapshot = owned_snapshot(i, state)?;
-            let data = i.serialize(snapshot);
-            if size != data.len() {
-                return Err(ModelError::error(format!(
-                    "buffer size {size} differs from the serialized size {} (from fmi2SerializedFMUstateSize)",
-                    data.len()
-                )));
-            }
-            let out = output_slice(bytes as *mut u8, size, "serializedState")?;
-            out.copy_from_slice(&data);
-            Ok(Status::Ok)
+            state_calls::serialize(
+                i,
+                state,
+                bytes as *mut u8,
+                size,
+                "fmi2SerializedFMUstateSize",
+            )
         })
     }
 }
@@ -724,15 +685,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
 ) -> fmi2Status {
     unsafe {
         guarded::<M>(c, Call::DeSerializeFMUstate, |i| {
-            let slot = state_slot(i, state)?;
-            let data = input_slice(bytes as *const u8, size, "serializedState")?;
-            let snapshot = i.deserialize(data)?;
-            if slot.is_null() {
-                *slot = register_state(i, snapshot);
-            } else {
-                *owned_snapshot(i, *slot)? = snapshot;
-            }
-            Ok(Status::Ok)
+            state_calls::deserialize(i, bytes as *const u8, size, state)
         })
     }
 }

@@ -243,16 +243,32 @@ fn write_xml<M>(
     defaults: &M,
     guid: &str,
 ) -> io::Result<String> {
+    let root = root_element(
+        info,
+        ("2.0", "guid", guid),
+        &[("numberOfEventIndicators", "0")],
+    );
+    write_document(root, |w| {
+        w.write_event(Event::Empty(co_simulation_element(info)))?;
+        write_unit_definitions(w, &units_used(variables))?;
+        write_log_categories(w)?;
+        w.write_event(Event::Empty(default_experiment_element(info)?))?;
+        write_vendor_annotations(w, info)?;
+        write_model_variables(w, variables, defaults)?;
+        write_model_structure(w, variables, direct_inputs)
+    })
+}
+
+/// A whole description: the XML declaration, `root` around what `children` writes, indented by
+/// two spaces, with a final newline.
+pub(crate) fn write_document(
+    root: BytesStart<'_>,
+    children: impl FnOnce(&mut XmlWriter) -> io::Result<()>,
+) -> io::Result<String> {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    w.write_event(Event::Start(root_element(info, guid)))?;
-    w.write_event(Event::Empty(co_simulation_element(info)))?;
-    write_unit_definitions(&mut w, &units_used(variables))?;
-    write_log_categories(&mut w)?;
-    w.write_event(Event::Empty(default_experiment_element(info)?))?;
-    write_vendor_annotations(&mut w, info)?;
-    write_model_variables(&mut w, variables, defaults)?;
-    write_model_structure(&mut w, variables, direct_inputs)?;
+    w.write_event(Event::Start(root))?;
+    children(&mut w)?;
     w.write_event(Event::End(BytesEnd::new("fmiModelDescription")))?;
     let mut text = String::from_utf8(w.into_inner())
         .map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))?;
@@ -260,12 +276,19 @@ fn write_xml<M>(
     Ok(text)
 }
 
-fn root_element<'a>(info: &'a ModelInfo, guid: &'a str) -> BytesStart<'a> {
+/// `<fmiModelDescription>` of either version: `fmiVersion`, the model's name, the identity
+/// attribute (`guid` or `instantiationToken`) with `token`, the model's description, author,
+/// version and license, the generation tool, the structured naming convention, then `extra`.
+pub(crate) fn root_element<'a>(
+    info: &'a ModelInfo,
+    (fmi_version, identity, token): (&'a str, &'a str, &'a str),
+    extra: &[(&'a str, &'a str)],
+) -> BytesStart<'a> {
     let mut root = BytesStart::new("fmiModelDescription");
     for (k, v) in [
-        ("fmiVersion", "2.0"),
+        ("fmiVersion", fmi_version),
         ("modelName", info.model_name),
-        ("guid", guid),
+        (identity, token),
         ("description", info.description),
         ("author", info.author),
         ("version", info.version),
@@ -275,8 +298,10 @@ fn root_element<'a>(info: &'a ModelInfo, guid: &'a str) -> BytesStart<'a> {
             concat!("fmi-export ", env!("CARGO_PKG_VERSION")),
         ),
         ("variableNamingConvention", "structured"),
-        ("numberOfEventIndicators", "0"),
-    ] {
+    ]
+    .into_iter()
+    .chain(extra.iter().copied())
+    {
         root.push_attribute((k, v));
     }
     root
@@ -428,44 +453,57 @@ fn write_model_variables<M>(
 
 fn scalar_variable_element<M>(vr: usize, v: &Variable<M>) -> BytesStart<'_> {
     let mut sv = BytesStart::new("ScalarVariable");
-    sv.push_attribute(("name", v.name.as_str()));
-    sv.push_attribute(("valueReference", vr.to_string().as_str()));
-    if !v.description.is_empty() {
-        sv.push_attribute(("description", v.description.as_str()));
-    }
-    sv.push_attribute(("causality", v.causality.name()));
-    sv.push_attribute(("variability", v.variability.name()));
-    if let Some(i) = v.initial {
-        sv.push_attribute(("initial", i.name()));
-    }
+    push_variable_attributes(&mut sv, vr, v);
     sv
+}
+
+/// The attributes of a variable both versions write on its element, in this order: name,
+/// valueReference `vr`, description (if any), causality, variability, initial (if any).
+pub(crate) fn push_variable_attributes<M>(e: &mut BytesStart<'_>, vr: usize, v: &Variable<M>) {
+    e.push_attribute(("name", v.name.as_str()));
+    e.push_attribute(("valueReference", vr.to_string().as_str()));
+    if !v.description.is_empty() {
+        e.push_attribute(("description", v.description.as_str()));
+    }
+    e.push_attribute(("causality", v.causality.name()));
+    e.push_attribute(("variability", v.variability.name()));
+    if let Some(i) = v.initial {
+        e.push_attribute(("initial", i.name()));
+    }
+}
+
+/// A variable's unit and range attributes (Real: unit, min, max; Integer: min, max), as both
+/// versions write them.
+pub(crate) fn push_range_attributes<M>(e: &mut BytesStart<'_>, kind: &Kind<M>) -> io::Result<()> {
+    match kind {
+        Kind::Real { unit, min, max, .. } => {
+            if let Some(u) = unit {
+                e.push_attribute(("unit", u.name));
+            }
+            if let Some(lo) = min {
+                e.push_attribute(("min", real(*lo)?.as_str()));
+            }
+            if let Some(hi) = max {
+                e.push_attribute(("max", real(*hi)?.as_str()));
+            }
+        }
+        Kind::Integer { min, max, .. } => {
+            if let Some(lo) = min {
+                e.push_attribute(("min", lo.to_string().as_str()));
+            }
+            if let Some(hi) = max {
+                e.push_attribute(("max", hi.to_string().as_str()));
+            }
+        }
+        Kind::Boolean { .. } | Kind::String { .. } => {}
+    }
+    Ok(())
 }
 
 /// `<Real>`, `<Integer>`, `<Boolean>` or `<String>` with unit, range and start value.
 fn type_element<M>(v: &Variable<M>, defaults: &M) -> io::Result<BytesStart<'static>> {
     let mut ty = BytesStart::new(v.kind.scalar_type().name());
-    match &v.kind {
-        Kind::Real { unit, min, max, .. } => {
-            if let Some(u) = unit {
-                ty.push_attribute(("unit", u.name));
-            }
-            if let Some(lo) = min {
-                ty.push_attribute(("min", real(*lo)?.as_str()));
-            }
-            if let Some(hi) = max {
-                ty.push_attribute(("max", real(*hi)?.as_str()));
-            }
-        }
-        Kind::Integer { min, max, .. } => {
-            if let Some(lo) = min {
-                ty.push_attribute(("min", lo.to_string().as_str()));
-            }
-            if let Some(hi) = max {
-                ty.push_attribute(("max", hi.to_string().as_str()));
-            }
-        }
-        Kind::Boolean { .. } | Kind::String { .. } => {}
-    }
+    push_range_attributes(&mut ty, &v.kind)?;
     if let Some(start) = start_value(v, defaults)? {
         ty.push_attribute(("start", start.as_str()));
     }
@@ -482,31 +520,11 @@ fn write_model_structure<M>(
     direct_inputs: &[Vec<u32>],
 ) -> io::Result<()> {
     w.write_event(Event::Start(BytesStart::new("ModelStructure")))?;
-    let parameters: Vec<u32> = (0..variables.len())
-        .filter(|&i| variables[i].causality == Causality::Parameter)
-        .map(|i| i as u32)
-        .collect();
     let outputs: Vec<(usize, Vec<u32>)> = (0..variables.len())
         .filter(|&i| variables[i].causality == Causality::Output)
         .map(|i| (i, direct_inputs[i].clone()))
         .collect();
-    let initial_unknowns: Vec<(usize, Vec<u32>)> = (0..variables.len())
-        .filter_map(|i| {
-            let v = &variables[i];
-            let unknown = (v.causality == Causality::Output
-                && matches!(v.initial, Some(Initial::Approx | Initial::Calculated)))
-                || v.causality == Causality::CalculatedParameter;
-            unknown.then(|| {
-                let mut knowns: Vec<u32> = direct_inputs[i]
-                    .iter()
-                    .chain(&parameters)
-                    .copied()
-                    .collect();
-                knowns.sort_unstable();
-                (i, knowns)
-            })
-        })
-        .collect();
+    let initial_unknowns = initial_unknowns(variables, direct_inputs);
     for (element, list) in [
         ("Outputs", &outputs),
         ("InitialUnknowns", &initial_unknowns),
@@ -530,6 +548,42 @@ fn write_model_structure<M>(
     }
     w.write_event(Event::End(BytesEnd::new("ModelStructure")))?;
     Ok(())
+}
+
+/// The initial unknowns of the table (FMI 2.0 section 2.2.8, FMI 3.0 section 2.4.8): every output
+/// with initial approx or calculated and every calculatedParameter, ascending, each with what it may
+/// depend on during initialisation: its direct inputs and every parameter, ascending (value
+/// references).
+pub(crate) fn initial_unknowns<M>(
+    variables: &[Variable<M>],
+    direct_inputs: &[Vec<u32>],
+) -> Vec<(usize, Vec<u32>)> {
+    (0..variables.len())
+        .filter(|&i| is_initial_unknown(&variables[i]))
+        .map(|i| (i, initial_knowns(variables, direct_inputs, i)))
+        .collect()
+}
+
+/// Whether `v` is an initial unknown: an output with initial approx or calculated, or a
+/// calculatedParameter.
+pub(crate) fn is_initial_unknown<M>(v: &Variable<M>) -> bool {
+    (v.causality == Causality::Output
+        && matches!(v.initial, Some(Initial::Approx | Initial::Calculated)))
+        || v.causality == Causality::CalculatedParameter
+}
+
+/// What variable `i` may depend on during initialisation: its direct inputs and every parameter,
+/// ascending (value references).
+pub(crate) fn initial_knowns<M>(
+    variables: &[Variable<M>],
+    direct_inputs: &[Vec<u32>],
+    i: usize,
+) -> Vec<u32> {
+    let parameters = (0..variables.len() as u32)
+        .filter(|&k| variables[k as usize].causality == Causality::Parameter);
+    let mut knowns: Vec<u32> = direct_inputs[i].iter().copied().chain(parameters).collect();
+    knowns.sort_unstable();
+    knowns
 }
 
 /// The drift check a model crate runs in a test: compare the code's modelDescription with the checked-in

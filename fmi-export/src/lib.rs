@@ -100,6 +100,7 @@ pub mod instance;
 pub mod lifecycle;
 pub mod logging;
 pub mod model;
+mod state_calls;
 pub mod state_reader;
 pub mod status;
 pub mod units;

@@ -8,19 +8,16 @@
 //! valid for the lengths it gives; NULL, alignment, instance identity (magic word) and FMU-state
 //! ownership (the instance's registry of live states) are checked before anything is read.
 
-use crate::adapter::{
-    c_str, input_slice, instance_mut, output_ref, output_slice, owned_snapshot, panic_text,
-    register_state, state_slot,
-};
+use crate::adapter::{c_str, input_slice, instance_mut, output_ref, output_slice, panic_text};
 use crate::description::Described;
 use crate::fmi3::abi::*;
 use crate::fmi3::description::time_value_reference;
 use crate::fmi3::lifecycle::Call3;
-use crate::fmu_state::Snapshot;
 use crate::instance::{CallResult, Instance};
 use crate::lifecycle::Lifecycle;
 use crate::logging::{CategoryFilter, Logger};
 use crate::model::{Experiment, Model, ModelError};
+use crate::state_calls;
 use crate::status::Status;
 use std::ffi::c_char;
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -563,23 +560,17 @@ fn dependencies_of<M>(
             v.causality.name()
         )));
     }
-    let direct = &description.direct_inputs[dependent as usize];
     if !matches!(
         state,
         Lifecycle::Instantiated | Lifecycle::InitializationMode
     ) {
-        return Ok(direct.clone());
+        return Ok(description.direct_inputs[dependent as usize].clone());
     }
-    let mut knowns: Vec<u32> = direct
-        .iter()
-        .copied()
-        .chain(
-            (0..description.variables.len() as u32)
-                .filter(|&k| description.variables[k as usize].causality == Causality::Parameter),
-        )
-        .collect();
-    knowns.sort_unstable();
-    Ok(knowns)
+    Ok(crate::description::initial_knowns(
+        &description.variables,
+        &description.direct_inputs,
+        dependent as usize,
+    ))
 }
 
 /// `fmi3GetNumberOfVariableDependencies`.
@@ -643,18 +634,7 @@ pub unsafe fn get_variable_dependencies<M: Model>(
 /// # Safety
 /// See the module documentation.
 pub unsafe fn get_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
-    unsafe {
-        guarded::<M>(c, Call3::GetFMUState, |i| {
-            let slot = state_slot(i, state)?;
-            let snapshot = i.snapshot();
-            if slot.is_null() {
-                *slot = register_state(i, snapshot);
-            } else {
-                *owned_snapshot(i, *slot)? = snapshot;
-            }
-            Ok(Status::Ok)
-        })
-    }
+    unsafe { guarded::<M>(c, Call3::GetFMUState, |i| state_calls::get(i, state)) }
 }
 
 /// `fmi3SetFMUState`.
@@ -662,13 +642,7 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState)
 /// # Safety
 /// See the module documentation.
 pub unsafe fn set_fmu_state<M: Model>(c: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
-    unsafe {
-        guarded::<M>(c, Call3::SetFMUState, |i| {
-            let snapshot = owned_snapshot(i, state)?;
-            i.restore(snapshot);
-            Ok(Status::Ok)
-        })
-    }
+    unsafe { guarded::<M>(c, Call3::SetFMUState, |i| state_calls::set(i, state)) }
 }
 
 /// `fmi3FreeFMUState`: sets `*state` to NULL; NULL or `*state == NULL` is a no-op.
@@ -676,23 +650,7 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi3Instance, state: fmi3FMUState) -> f
 /// # Safety
 /// See the module documentation.
 pub unsafe fn free_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
-    unsafe {
-        guarded::<M>(c, Call3::FreeFMUState, |i| {
-            if state.is_null() {
-                return Ok(Status::Ok);
-            }
-            let slot = state_slot(i, state)?;
-            if slot.is_null() {
-                return Ok(Status::Ok);
-            }
-            let snapshot = owned_snapshot(i, *slot)?;
-            snapshot.magic = 0;
-            i.fmu_states.remove(&(*slot as usize));
-            drop(Box::from_raw(*slot as *mut Snapshot<M>));
-            *slot = std::ptr::null_mut();
-            Ok(Status::Ok)
-        })
-    }
+    unsafe { guarded::<M>(c, Call3::FreeFMUState, |i| state_calls::free(i, state)) }
 }
 
 /// `fmi3SerializedFMUStateSize`.
@@ -706,10 +664,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
 ) -> fmi3Status {
     unsafe {
         guarded::<M>(c, Call3::SerializedFMUStateSize, |i| {
-            let size = output_ref(size, "size")?;
-            let snapshot = owned_snapshot(i, state)?;
-            *size = i.serialize(snapshot).len();
-            Ok(Status::Ok)
+            state_calls::serialized_size(i, state, size)
         })
     }
 }
@@ -726,17 +681,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
 ) -> fmi3Status {
     unsafe {
         guarded::<M>(c, Call3::SerializeFMUState, |i| {
-            let snapshot = owned_snapshot(i, state)?;
-            let data = i.serialize(snapshot);
-            if size != data.len() {
-                return Err(ModelError::error(format!(
-                    "buffer size {size} differs from the serialized size {} (from \
-                     fmi3SerializedFMUStateSize)",
-                    data.len()
-                )));
-            }
-            output_slice(bytes, size, "serializedState")?.copy_from_slice(&data);
-            Ok(Status::Ok)
+            state_calls::serialize(i, state, bytes, size, "fmi3SerializedFMUStateSize")
         })
     }
 }
@@ -753,15 +698,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
 ) -> fmi3Status {
     unsafe {
         guarded::<M>(c, Call3::DeserializeFMUState, |i| {
-            let slot = state_slot(i, state)?;
-            let data = input_slice(bytes, size, "serializedState")?;
-            let snapshot = i.deserialize(data)?;
-            if slot.is_null() {
-                *slot = register_state(i, snapshot);
-            } else {
-                *owned_snapshot(i, *slot)? = snapshot;
-            }
-            Ok(Status::Ok)
+            state_calls::deserialize(i, bytes, size, state)
         })
     }
 }

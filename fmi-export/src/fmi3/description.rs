@@ -4,13 +4,14 @@
 //! that FMI 3.0 requires (value reference [`time_value_reference`]: the first after the table).
 
 use crate::description::{
-    ANNOTATION_TOOL, XmlWriter, default_experiment_element, real, start_value,
-    step_size_limits_element, units_used, write_log_categories, write_unit_definitions,
+    ANNOTATION_TOOL, XmlWriter, default_experiment_element, initial_unknowns,
+    push_range_attributes, push_variable_attributes, root_element, start_value,
+    step_size_limits_element, units_used, write_document, write_log_categories,
+    write_unit_definitions,
 };
 use crate::model::ModelInfo;
-use crate::variables::{Causality, Initial, Kind, Variable};
-use quick_xml::Writer;
-use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+use crate::variables::{Causality, Kind, Variable};
+use quick_xml::events::{BytesEnd, BytesStart, Event};
 use std::io;
 
 /// Name of the independent variable.
@@ -29,47 +30,21 @@ pub(crate) fn write_xml<M>(
     defaults: &M,
     token: &str,
 ) -> io::Result<String> {
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    w.write_event(Event::Start(root_element(info, token)))?;
-    w.write_event(Event::Empty(co_simulation_element(info)))?;
-    let mut units = units_used(variables);
-    if !units.iter().any(|u| u.name == crate::units::S.name) {
-        units.push(crate::units::S);
-        units.sort_by(|a, b| a.name.cmp(b.name));
-    }
-    write_unit_definitions(&mut w, &units)?;
-    write_log_categories(&mut w)?;
-    w.write_event(Event::Empty(default_experiment_element(info)?))?;
-    write_model_variables(&mut w, variables, defaults)?;
-    write_model_structure(&mut w, variables, direct_inputs)?;
-    write_annotations(&mut w, info)?;
-    w.write_event(Event::End(BytesEnd::new("fmiModelDescription")))?;
-    let mut text = String::from_utf8(w.into_inner())
-        .map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))?;
-    text.push('\n');
-    Ok(text)
-}
-
-fn root_element<'a>(info: &'a ModelInfo, token: &'a str) -> BytesStart<'a> {
-    let mut root = BytesStart::new("fmiModelDescription");
-    for (k, v) in [
-        ("fmiVersion", "3.0"),
-        ("modelName", info.model_name),
-        ("instantiationToken", token),
-        ("description", info.description),
-        ("author", info.author),
-        ("version", info.version),
-        ("license", info.license),
-        (
-            "generationTool",
-            concat!("fmi-export ", env!("CARGO_PKG_VERSION")),
-        ),
-        ("variableNamingConvention", "structured"),
-    ] {
-        root.push_attribute((k, v));
-    }
-    root
+    let root = root_element(info, ("3.0", "instantiationToken", token), &[]);
+    write_document(root, |w| {
+        w.write_event(Event::Empty(co_simulation_element(info)))?;
+        let mut units = units_used(variables);
+        if !units.iter().any(|u| u.name == crate::units::S.name) {
+            units.push(crate::units::S);
+            units.sort_by(|a, b| a.name.cmp(b.name));
+        }
+        write_unit_definitions(w, &units)?;
+        write_log_categories(w)?;
+        w.write_event(Event::Empty(default_experiment_element(info)?))?;
+        write_model_variables(w, variables, defaults)?;
+        write_model_structure(w, variables, direct_inputs)?;
+        write_annotations(w, info)
+    })
 }
 
 /// The capabilities of the FMI 3.0 layer: co-simulation without event mode, intermediate update
@@ -142,38 +117,8 @@ fn write_model_variables<M>(
     w.write_event(Event::Empty(time))?;
     for (vr, v) in variables.iter().enumerate() {
         let mut e = BytesStart::new(element_name(&v.kind));
-        e.push_attribute(("name", v.name.as_str()));
-        e.push_attribute(("valueReference", vr.to_string().as_str()));
-        if !v.description.is_empty() {
-            e.push_attribute(("description", v.description.as_str()));
-        }
-        e.push_attribute(("causality", v.causality.name()));
-        e.push_attribute(("variability", v.variability.name()));
-        if let Some(i) = v.initial {
-            e.push_attribute(("initial", i.name()));
-        }
-        match &v.kind {
-            Kind::Real { unit, min, max, .. } => {
-                if let Some(u) = unit {
-                    e.push_attribute(("unit", u.name));
-                }
-                if let Some(lo) = min {
-                    e.push_attribute(("min", real(*lo)?.as_str()));
-                }
-                if let Some(hi) = max {
-                    e.push_attribute(("max", real(*hi)?.as_str()));
-                }
-            }
-            Kind::Integer { min, max, .. } => {
-                if let Some(lo) = min {
-                    e.push_attribute(("min", lo.to_string().as_str()));
-                }
-                if let Some(hi) = max {
-                    e.push_attribute(("max", hi.to_string().as_str()));
-                }
-            }
-            Kind::Boolean { .. } | Kind::String { .. } => {}
-        }
+        push_variable_attributes(&mut e, vr, v);
+        push_range_attributes(&mut e, &v.kind)?;
         let start = start_value(v, defaults)?;
         match (&v.kind, start) {
             (Kind::String { .. }, Some(text)) => {
@@ -204,10 +149,6 @@ fn write_model_structure<M>(
     direct_inputs: &[Vec<u32>],
 ) -> io::Result<()> {
     w.write_event(Event::Start(BytesStart::new("ModelStructure")))?;
-    let parameters: Vec<u32> = (0..variables.len())
-        .filter(|&i| variables[i].causality == Causality::Parameter)
-        .map(|i| i as u32)
-        .collect();
     let unknown = |w: &mut XmlWriter, element: &str, vr: usize, knowns: &[u32]| {
         let mut u = BytesStart::new(element);
         u.push_attribute(("valueReference", vr.to_string().as_str()));
@@ -224,19 +165,8 @@ fn write_model_structure<M>(
             unknown(w, "Output", i, &direct_inputs[i])?;
         }
     }
-    for (i, v) in variables.iter().enumerate() {
-        let initial_unknown = (v.causality == Causality::Output
-            && matches!(v.initial, Some(Initial::Approx | Initial::Calculated)))
-            || v.causality == Causality::CalculatedParameter;
-        if initial_unknown {
-            let mut knowns: Vec<u32> = direct_inputs[i]
-                .iter()
-                .chain(&parameters)
-                .copied()
-                .collect();
-            knowns.sort_unstable();
-            unknown(w, "InitialUnknown", i, &knowns)?;
-        }
+    for (i, knowns) in initial_unknowns(variables, direct_inputs) {
+        unknown(w, "InitialUnknown", i, &knowns)?;
     }
     w.write_event(Event::End(BytesEnd::new("ModelStructure")))?;
     Ok(())
