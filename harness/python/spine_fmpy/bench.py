@@ -2,7 +2,10 @@
 0.1 ms exchange step, process start to exit), beside the fmpy loop over the same FMUs (this
 package's master on fmpy's FMU2Slave, the same FMI calls, from loading the FMUs to the last
 step), with their ratio. Issue 10's targets for spine-cosim: at most 50 ms at 1 ms, 0.3 s at 0.1 ms
-(wall time, median of 5).
+(wall time, median of 5). The 0.1 ms runs are on the FMUs' defaults (the physical trunk-slice
+masses, whose largest converging step in case 1 is ~0.32 ms); the 1 ms runs on the first
+defaults (50 kg per vertebra, 50 /s mass damping, the 35 mm block's radius of gyration: the
+report's "50 kg (first defaults)" configuration), where 1 ms converges.
 
     ../../.venv/bin/python -m spine_fmpy.bench [--repeat 5] [--fmpy-repeat 3] [--dist DIR]
 
@@ -30,6 +33,14 @@ CASE = 1
 STOP_S = 20.0
 STEPS_S = (1e-3, 1e-4)
 TARGETS_S = {1e-3: 0.05, 1e-4: 0.3}
+# Plant parameters over the FMU's defaults, per step: at 1 ms the first defaults (the physical
+# masses are unstable at 1 ms).
+FIRST_DEFAULTS = {
+    "plant.mass.vertebra": 0.05,
+    "plant.damping.rayleigh_alpha": 50.0,
+    "plant.mass.vertebra_radius_of_gyration": round(35.0 / 6**0.5, 4),
+}
+OVERRIDES = {1e-3: FIRST_DEFAULTS, 1e-4: {}}
 
 
 def _children_cpu_s() -> float:
@@ -43,6 +54,8 @@ def spine_cosim_run(binary: Path, dist: Path, step_s: float) -> tuple[float, flo
         str(binary), "run", "--case", str(CASE), "--json", "--stop", str(STOP_S), "--step", str(step_s),
         "--plant", str(dist / "SpinePlant.fmu"), "--controller", str(dist / "NeuroFuzzyController.fmu"),
     ]
+    for name, value in OVERRIDES[step_s].items():
+        args += ["--set", f"{name}={value}"]
     cpu = _children_cpu_s()
     started = time.perf_counter()
     done = subprocess.run(args, cwd=REPO, capture_output=True, text=True)
@@ -59,7 +72,7 @@ def fmpy_run(dist: Path, step_s: float) -> tuple[float, float, dict]:
     cpu = time.process_time()
     started = time.perf_counter()
     results, summary = run_case(
-        dist / "SpinePlant.fmu", dist / "NeuroFuzzyController.fmu", CASE, experiment
+        dist / "SpinePlant.fmu", dist / "NeuroFuzzyController.fmu", CASE, experiment, OVERRIDES[step_s]
     )
     wall = time.perf_counter() - started
     cpu = time.process_time() - cpu
@@ -92,8 +105,9 @@ def main(argv: list[str]) -> int:
         py_cpu = statistics.median(r[1] for r in python)
         gap = abs(rust[0][2]["max_abs_error"] - python[0][2]["max_abs_error"])
         steps = round(STOP_S / step_s)
+        on = ", ".join(f"{k}={v}" for k, v in OVERRIDES[step_s].items()) or "the FMUs' defaults"
         print(
-            f"step {step_s * 1e3:g} ms ({steps} steps):\n"
+            f"step {step_s * 1e3:g} ms ({steps} steps; {on}):\n"
             f"  spine-cosim whole process, median of {args.repeat}: wall {rust_wall * 1e3:.1f} ms, "
             f"CPU {rust_cpu * 1e3:.1f} ms ({rust_cpu / steps * 1e6:.2f} us/step; target wall <= "
             f"{TARGETS_S[step_s] * 1e3:g} ms)\n"
