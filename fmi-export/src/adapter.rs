@@ -100,19 +100,36 @@ unsafe fn guarded<M: Model>(
     call: Call,
     body: impl FnOnce(&mut Instance<M>) -> CallResult,
 ) -> fmi2Status {
+    // SAFETY: forwarded.
+    unsafe { guarded_in(c, call.c_name(), |state| call.check(state), body) }.code()
+}
+
+/// The guard of both FMI versions: the instance behind `c` if it is a live instance of this FMU
+/// (else Error, nothing read), `check` of its lifecycle state, then `body`, with panics contained;
+/// a refusal or failure is logged as from `function` and moves the instance to the error state
+/// where the standard says so.
+///
+/// # Safety
+/// See the module documentation.
+pub(crate) unsafe fn guarded_in<M: Model>(
+    c: *mut std::ffi::c_void,
+    function: &'static str,
+    check: impl FnOnce(crate::lifecycle::Lifecycle) -> Result<(), String>,
+    body: impl FnOnce(&mut Instance<M>) -> CallResult,
+) -> Status {
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: see the module documentation.
         let Some(instance) = (unsafe { instance_mut::<M>(c) }) else {
             return Status::Error;
         };
-        if let Err(message) = call.check(instance.lifecycle()) {
-            return instance.fail(call, &ModelError::error(message));
+        if let Err(message) = check(instance.lifecycle()) {
+            return instance.fail_in(function, &ModelError::error(message));
         }
         match catch_unwind(AssertUnwindSafe(|| body(&mut *instance))) {
             Ok(Ok(status)) => status,
-            Ok(Err(failure)) => instance.fail(call, &failure),
-            Err(payload) => instance.fail(
-                call,
+            Ok(Err(failure)) => instance.fail_in(function, &failure),
+            Err(payload) => instance.fail_in(
+                function,
                 &ModelError::error(format!(
                     "internal error, the model panicked: {}",
                     panic_text(&*payload)
@@ -120,7 +137,7 @@ unsafe fn guarded<M: Model>(
             ),
         }
     }));
-    outcome.unwrap_or(Status::Error).code()
+    outcome.unwrap_or(Status::Error)
 }
 
 pub(crate) unsafe fn input_slice<'a, T>(

@@ -8,7 +8,9 @@
 //! valid for the lengths it gives; NULL, alignment, instance identity (magic word) and FMU-state
 //! ownership (the instance's registry of live states) are checked before anything is read.
 
-use crate::adapter::{c_str, input_slice, instance_mut, output_ref, output_slice, panic_text};
+use crate::adapter::{
+    c_str, guarded_in, input_slice, instance_mut, output_ref, output_slice, panic_text,
+};
 use crate::description::Described;
 use crate::fmi3::abi::*;
 use crate::fmi3::description::time_value_reference;
@@ -33,27 +35,8 @@ unsafe fn guarded<M: Model>(
     call: Call3,
     body: impl FnOnce(&mut Instance<M>) -> CallResult,
 ) -> fmi3Status {
-    let outcome = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: see the module documentation.
-        let Some(instance) = (unsafe { instance_mut::<M>(c) }) else {
-            return Status::Error;
-        };
-        if let Err(message) = call.check(instance.lifecycle()) {
-            return instance.fail_in(call.c_name(), &ModelError::error(message));
-        }
-        match catch_unwind(AssertUnwindSafe(|| body(&mut *instance))) {
-            Ok(Ok(status)) => status,
-            Ok(Err(failure)) => instance.fail_in(call.c_name(), &failure),
-            Err(payload) => instance.fail_in(
-                call.c_name(),
-                &ModelError::error(format!(
-                    "internal error, the model panicked: {}",
-                    panic_text(&*payload)
-                )),
-            ),
-        }
-    }));
-    code(outcome.unwrap_or(Status::Error))
+    // SAFETY: forwarded.
+    code(unsafe { guarded_in(c, call.c_name(), |state| call.check(state), body) })
 }
 
 /// `fmi3GetVersion`.
