@@ -13,6 +13,7 @@ pub trait Controller {
     fn activations(&self, measurement: &Measurement) -> Result<[f64; 10], ControllerError>;
     /// Advances the internal state over `h_s` (s) with `measurement` held; on error the state is unchanged.
     fn step(&mut self, measurement: &Measurement, h_s: f64) -> Result<(), ControllerError>;
-    /// Returns to the initial state (zero integrals, zero weights); parameters are kept.
+    /// Returns to the initial state of the parameters (the pre-activated one; zero integrals and
+    /// weights by default); parameters are kept.
     fn reset(&mut self);
 }

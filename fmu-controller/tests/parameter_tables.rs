@@ -75,5 +75,5 @@ fn neuro_fuzzy_table_binds_every_field_once() {
 #[test]
 fn pid_table_binds_every_field_once() {
     each_field_is_exactly_one_parameter::<PidParams>();
-    assert_eq!(PidParams::table().len(), 20);
+    assert_eq!(PidParams::table().len(), 30);
 }

@@ -1,4 +1,4 @@
-//! The PID core: sign convention, clipping, anti-windup, state round trip.
+//! The PID core: sign convention, clipping, anti-windup, state round trip, pre-activation.
 
 use fmu_controller::Parameters;
 use fmu_controller::names::TABLE2_TARGET_Z_MM;
@@ -90,4 +90,126 @@ fn parameters_are_named_ranged_and_checked() {
     assert!(err.to_string().contains("pid.L1.kp"), "{err}");
     assert!(p.set("pid.L6.kp", 1.0).is_err());
     assert!(p.set("pid.L1.kx", 1.0).is_err());
+}
+
+/// One muscle of each level active at its pre-activation: L1, L3 and L5 right, L2 and L4 left.
+const PRE: [f64; 10] = [0.0, 0.32, 0.07, 0.0, 0.0, 0.046, 0.043, 0.0, 0.0, 1.0];
+
+#[test]
+fn pre_activation_starts_each_level_at_its_activation_on_target() {
+    let params = PidParams {
+        initial_activation: PRE,
+        ..Default::default()
+    };
+    let mut c = PidController::new(params.clone()).unwrap();
+    let at_target = Measurement::at_rest(TABLE2_TARGET_Z_MM);
+    // On target at rest u = Ki (u0 / Ki): u0 to one rounding of the division and one of the
+    // product, below 1e-15 for |u0| <= 1.
+    let a = c.activations(&at_target).unwrap();
+    for k in 0..10 {
+        assert!(
+            (a[k] - PRE[k]).abs() <= 1e-15,
+            "muscle {k}: {} for {}",
+            a[k],
+            PRE[k]
+        );
+    }
+    // A reset returns to the pre-activated state, not to zero integrals.
+    c.step(&at_target, 0.01).unwrap();
+    c.set_state(PidState {
+        error_integral_mm_s: [0.0; 5],
+    })
+    .unwrap();
+    c.reset();
+    assert_eq!(c.state(), &PidState::initial(&params));
+}
+
+#[test]
+fn the_preload_does_not_depend_on_the_order_ki_and_the_pre_activation_are_set() {
+    let pre_then_ki = {
+        let mut c = PidController::new(PidParams::default()).unwrap();
+        let mut p = c.params().clone();
+        p.initial_activation = PRE;
+        c.set_params(p.clone()).unwrap();
+        p.ki_per_mm_s = [4.0; 5];
+        c.set_params(p).unwrap();
+        c.state().clone()
+    };
+    let ki_then_pre = {
+        let mut c = PidController::new(PidParams::default()).unwrap();
+        let mut p = c.params().clone();
+        p.ki_per_mm_s = [4.0; 5];
+        c.set_params(p.clone()).unwrap();
+        p.initial_activation = PRE;
+        c.set_params(p).unwrap();
+        c.state().clone()
+    };
+    assert_eq!(pre_then_ki, ki_then_pre);
+    assert_eq!(pre_then_ki.error_integral_mm_s[0], 0.32 / 4.0);
+    assert_eq!(pre_then_ki.error_integral_mm_s[1], -0.07 / 4.0);
+    // Once the loops have stepped, a new Ki keeps the integrals (the usual PID).
+    let mut c = PidController::new(PidParams {
+        initial_activation: PRE,
+        ..Default::default()
+    })
+    .unwrap();
+    let mut m = Measurement::at_rest(TABLE2_TARGET_Z_MM);
+    m.z_mm[2] -= 0.01;
+    c.step(&m, 0.01).unwrap();
+    let stepped = c.state().clone();
+    let mut p = c.params().clone();
+    p.ki_per_mm_s[2] = 3.0;
+    c.set_params(p).unwrap();
+    assert_eq!(c.state(), &stepped);
+}
+
+#[test]
+fn a_pre_activation_the_pid_cannot_hold_is_refused_by_name() {
+    let both = PidParams {
+        initial_activation: [0.0, 0.0, 0.0, 0.0, 0.1, 0.2, 0.0, 0.0, 0.0, 0.0],
+        ..Default::default()
+    };
+    let e = PidController::new(both).unwrap_err().to_string();
+    assert!(
+        e.contains("controller.L3_right.initial_activation") && e.contains("never both"),
+        "{e}"
+    );
+    let mut no_integral = PidParams {
+        initial_activation: PRE,
+        ..Default::default()
+    };
+    no_integral.ki_per_mm_s[3] = 0.0;
+    let e = PidController::new(no_integral).unwrap_err().to_string();
+    assert!(
+        e.contains("pid.L4.ki") && e.contains("L4 starts active"),
+        "{e}"
+    );
+    let mut out_of_range = PidParams::default();
+    out_of_range.initial_activation[0] = 1.5;
+    let e = PidController::new(out_of_range).unwrap_err().to_string();
+    assert!(e.contains("controller.L1_left.initial_activation"), "{e}");
+    // Ki = 0 is fine on a level that starts inactive.
+    let p = PidParams {
+        ki_per_mm_s: [0.0; 5],
+        ..Default::default()
+    };
+    assert!(PidController::new(p).is_ok());
+}
+
+#[test]
+fn zero_pre_activation_is_the_default_state_bit_for_bit() {
+    let stated = PidParams {
+        initial_activation: [0.0; 10],
+        ..Default::default()
+    };
+    assert_eq!(stated, PidParams::default());
+    assert_eq!(PidState::initial(&stated), PidState::default());
+    let c = PidController::new(stated).unwrap();
+    assert_eq!(c.state(), &PidState::default());
+    assert_eq!(
+        PidParams::default()
+            .get("controller.L2_right.initial_activation")
+            .unwrap(),
+        0.0
+    );
 }

@@ -16,9 +16,13 @@ u = Kp&middot;e + Ki&middot;&int;e dt + Kd&middot;&#279; (1). u &gt; 0 asks to m
 <code>Li_left</code> = clip(&minus;u, 0, 1), so the two muscles of a level are never active together. Anti-windup by
 conditional integration: while |u| &ge; 1 and the error would drive u further out, &int;e is frozen. Within a
 step the inputs are held and &int;e grows by e&middot;h.</p>
+<p>Pre-activation: <code>controller.&lt;muscle&gt;.initial_activation</code> (default 0) starts a level's
+integrator at &int;e(0) = (&alpha;<sub>right</sub> &minus; &alpha;<sub>left</sub>) / Ki, so that on target at rest
+the first activations are the initial ones (the parameters of the NeuroFuzzyController's pre-activation, by the
+same names). At most one muscle of a level may start active, and that level needs Ki &gt; 0.</p>
 "#;
 
-const PARAMETERS: &str = r#"<p>All tunable between steps; their defaults are in the table below. Measured with these defaults and the
+const PARAMETERS: &str = r#"<p>All tunable between steps except the pre-activation (fixed); their defaults are in the table below. Measured with these defaults and the
 project's SpinePlant and its defaults (at each vertebra the 1.8 kg lumbar trunk slice plus the carried upper-body
 mass P/g, mass-proportional damping 50 /s) at the default 0.1 ms communication step, 20 s, all five load cases of
 the paper's Table 1: every case settles within about 1 s, max |e| over the last second at most 1.1e-10 mm, steady
