@@ -12,8 +12,11 @@
 //!    muscles' weights those learned by the holding run of the same bracket (at the default point,
 //!    its own run), moved along φ* to the static activation;
 //! 3. the reduced map's spectral radius, the fixed-point residual, the neutral directions' defect,
-//!    and the old full-state spectrum for comparison;
-//! 4. a run of the map from the equilibrium with L1 moved by 1e-3 mm: its measured growth rate.
+//!    and the old full-state spectrum for comparison; where active weights sit at a bound (a kink
+//!    of the projection), both sides: the weights held, and the interior equilibrium next to it;
+//! 4. a run of the map from the equilibrium with L1 moved by 1e-8 mm: its measured growth rate and
+//!    where it ends; and, where the 20 s run held or failed without diverging, a 120 s run from
+//!    rest.
 //!
 //! Usage (from the repository root): `cargo run --release -p fmu-controller --example
 //! closed_loop_spectrum -- [OUT.json]` (default `results/envelope/stability.json`).
@@ -36,6 +39,9 @@ const CHECK_WINDOW_S: f64 = 0.1;
 /// muscles' margins (1e-5 to 1e-3 mm of critic) so that the run starts in the linear regime, and
 /// far above the Newton iteration's error (1e-15 mm).
 const CHECK_PERTURBATION_MM: f64 = 1e-8;
+/// How far inside [0, 1] the interior equilibrium next to a kink keeps its weights (1): far above
+/// the differences' weight step (1e-6), far below the weights' spread (1e-2).
+const KINK_MARGIN: f64 = 1e-3;
 /// The long run from rest at the default points (s) and its last window (s).
 const LONG_RUN_S: f64 = 120.0;
 const LONG_WINDOW_S: f64 = 10.0;
@@ -59,7 +65,9 @@ type Bracket = ((f64, String), (f64, String));
 fn bracket(path: &str, case: u8) -> Result<Bracket, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
     let all: Value = serde_json::from_str(&text).map_err(|e| format!("{path}: {e}"))?;
-    let record = all
+    // The campaign's files: {"bound", ..., "cases": [...]}, or the bare array they once were.
+    let cases = all.get("cases").unwrap_or(&all);
+    let record = cases
         .as_array()
         .and_then(|a| a.iter().find(|r| r["case"] == case))
         .ok_or(format!("{path}: no case {case}"))?;
@@ -237,7 +245,18 @@ fn evaluate(
         CHECK_S,
         CHECK_WINDOW_S,
     );
-    let predicted_stable = rho < 1.0;
+    // At a kink (active weights at a bound, G = 0) `lin` is the side that holds them; the other
+    // side is the interior equilibrium next to it on x* + V.
+    let free_side = if eq.weights_at_bound > 0 {
+        let inside = m.equilibrium_inside(shape, RUN_S, KINK_MARGIN)?;
+        let l = linearise(&mut precise, &inside)?;
+        Some((inside.weights_at_bound, l))
+    } else {
+        None
+    };
+    let rho_free = free_side.as_ref().map(|(_, l)| l.spectral_radius());
+    let sides_differ = rho_free.is_some_and(|r| (r < 1.0) != (rho < 1.0));
+    let predicted_stable = rho < 1.0 && rho_free.is_none_or(|r| r < 1.0);
     let run_diverged = rest.failure.is_some();
     let verdict = point.bisection.as_ref().map(|b| b.0);
     let saturated = check.failure.is_none() && check.largest_inactive_weight > 0.0;
@@ -250,9 +269,8 @@ fn evaluate(
     let long_settles = long
         .as_ref()
         .is_some_and(|r| r.failure.is_none() && r.error_mm < SETTLED_MM);
-    let check_word = if eq.weights_at_bound > 0 {
-        // The map has a kink at x*: the spectrum of the differences averages its sides.
-        "inconclusive: weights at a bound"
+    let check_word = if sides_differ {
+        "inconclusive: the kink's sides differ"
     } else {
         match (verdict, predicted_stable, run_diverged) {
             (None, true, _) => "stable",
@@ -304,6 +322,15 @@ fn evaluate(
             "reduced_states": n_reduced,
             "neutral_directions": lin.neutral_dimension,
             "weights_at_bound": eq.weights_at_bound,
+            "kink_free_side": free_side.as_ref().map(|(at_bound, l)| json!({
+                "margin": KINK_MARGIN,
+                "weights_at_bound": at_bound,
+                "spectral_radius": l.spectral_radius(),
+                "dominant_eigenvalue": { "re": l.reduced_eigenvalues[0].re, "im": l.reduced_eigenvalues[0].im },
+                "growth_rate_per_s": round(l.spectral_radius().ln() / h, 5),
+                "neutral_defect_scaled": round(l.neutral_defect, 3),
+                "fixed_point_residual_scaled": round(l.fixed_point_residual, 3),
+            })),
             "fixed_point_residual_scaled": round(lin.fixed_point_residual, 3),
             "neutral_defect_scaled": round(lin.neutral_defect, 3),
             "spectral_radius": rho,

@@ -179,6 +179,18 @@ impl LoopModel {
     /// manifold) and the inactive muscles' weights 0. Both error integrals of a level are the one
     /// that zeroes the active muscle's learning factor G: k_e h1 h3 ∫e j = k_α α*.
     pub fn equilibrium(&self, shape: &NeuroFuzzyState, time_s: f64) -> Result<Equilibrium, String> {
+        self.equilibrium_inside(shape, time_s, 0.0)
+    }
+
+    /// [`LoopModel::equilibrium`] with the active weights kept `margin` (1) inside [0, 1]: where the
+    /// learned shape puts weights at a bound, this is the interior equilibrium next to it, on the
+    /// same manifold x* + V (the smooth side of the projection's kink).
+    pub fn equilibrium_inside(
+        &self,
+        shape: &NeuroFuzzyState,
+        time_s: f64,
+        margin: f64,
+    ) -> Result<Equilibrium, String> {
         let p = self.controller.params().clone();
         let sol = static_inverse_holding(&self.plant, &p.target_z_mm).map_err(|e| e.to_string())?;
         let n = self.plant.n_dofs();
@@ -192,7 +204,7 @@ impl LoopModel {
         };
         let held = measurement(&self.plant, &plant);
         let phi = self.controller.firing_strengths(&held, 0);
-        let mut weights_at_bound = 0;
+        let mut held_weights = Vec::new();
         let mut muscles = Vec::with_capacity(10);
         for level in 0..5 {
             let side = sol.active_side[level];
@@ -203,15 +215,18 @@ impl LoopModel {
                 p.k_alpha * alpha / (rule.k_e_per_mm2 * p.h1 * p.h3_per_s * rule.jacobian_mm);
             for muscle in [2 * level, 2 * level + 1] {
                 let weights = if muscle == active {
-                    let (moved, clipped) = move_to_activation(
+                    let (moved, held) = move_to_activation(
                         &shape.muscles[muscle].weights,
                         &phi,
                         alpha,
+                        margin,
                     )
                     .ok_or(format!(
                         "no weights in [0, 1] give muscle {muscle} its static activation {alpha:.4}"
                     ))?;
-                    weights_at_bound += clipped;
+                    if margin == 0.0 {
+                        held_weights.extend(held.into_iter().map(|i| (muscle, i)));
+                    }
                     moved
                 } else {
                     vec![0.0; phi.len()]
@@ -237,7 +252,8 @@ impl LoopModel {
             activation: sol.activation,
             phi,
             face_margin_mm,
-            weights_at_bound,
+            weights_at_bound: held_weights.len(),
+            held_weights,
         })
     }
 }
@@ -258,17 +274,26 @@ pub struct Equilibrium {
     /// its weights leave 0 (co-activation). The linearisation on the face holds for perturbations
     /// that keep |Δr_e| below it; larger ones add the projection's nonsmooth dynamics.
     pub face_margin_mm: f64,
-    /// How many active weights sit at a bound of [0, 1] (where G = 0 the projection then has a
-    /// kink at x*: the map is not differentiable there and the differences average its sides).
+    /// How many active weights sit at a bound of [0, 1]. With G = 0 there the projection has a
+    /// kink at x*; [`linearise`] takes the side where it holds them (they are frozen, like the
+    /// inactive muscles' weights), [`LoopModel::equilibrium_inside`] gives the other side.
     pub weights_at_bound: usize,
+    /// Those weights: (muscle, rule).
+    pub held_weights: Vec<(usize, usize)>,
 }
 
-/// The weights nearest `w` (moved along φ, then with the weights that leave [0, 1] held at the
-/// bound and the others moved again) with Σ w φ = `alpha`; and how many sit at a bound. None if
-/// there are none.
-fn move_to_activation(w: &[f64], phi: &[f64], alpha: f64) -> Option<(Vec<f64>, usize)> {
+/// The weights nearest `w` (moved along φ, then with the weights that leave [m, 1 − m] held
+/// there and the others moved again, m = `margin`) with Σ w φ = `alpha`; and the indices of the
+/// held ones. None if there are none.
+fn move_to_activation(
+    w: &[f64],
+    phi: &[f64],
+    alpha: f64,
+    margin: f64,
+) -> Option<(Vec<f64>, Vec<usize>)> {
     let mut w = w.to_vec();
     let mut held = vec![false; w.len()];
+    let (low, high) = (margin, 1.0 - margin);
     for _ in 0..=w.len() {
         let now: f64 = w.iter().zip(phi).map(|(w, f)| w * f).sum();
         let free2: f64 = (0..w.len())
@@ -283,15 +308,16 @@ fn move_to_activation(w: &[f64], phi: &[f64], alpha: f64) -> Option<(Vec<f64>, u
         for i in 0..w.len() {
             if !held[i] {
                 w[i] += c * phi[i];
-                if !(0.0..=1.0).contains(&w[i]) {
-                    w[i] = w[i].clamp(0.0, 1.0);
+                if !(low..=high).contains(&w[i]) {
+                    w[i] = w[i].clamp(low, high);
                     held[i] = true;
                     clipped_any = true;
                 }
             }
         }
         if !clipped_any {
-            return Some((w, held.iter().filter(|h| **h).count()));
+            let held = (0..w.len()).filter(|&i| held[i]).collect();
+            return Some((w, held));
         }
     }
     None
@@ -387,8 +413,8 @@ pub fn unflatten(template: &LoopState, v: &[f64]) -> LoopState {
 /// The bases of the quotient at an equilibrium, in scaled coordinates y = x / δ: `complement`
 /// (orthonormal columns: every plant and measurement coordinate, each active muscle's integral and
 /// its weights along φ*) and `neutral` (orthonormal columns spanning V: each active muscle's weight
-/// directions orthogonal to φ*, each inactive muscle's integral). The inactive muscles' weights are
-/// in neither: they stay on the face w = 0.
+/// directions orthogonal to φ*, each inactive muscle's integral). The inactive muscles' weights,
+/// and active weights held at a bound, are in neither: they stay on their face.
 pub fn quotient_bases(eq: &Equilibrium) -> (DMatrix<f64>, DMatrix<f64>) {
     let layout = Layout::of(&eq.state);
     let n = layout.len();
@@ -407,10 +433,18 @@ pub fn quotient_bases(eq: &Equilibrium) -> (DMatrix<f64>, DMatrix<f64>) {
         if eq.active_muscles.contains(&m) {
             complement.push(unit(layout.integral(m)));
             let mut along = DVector::zeros(n);
-            // Weight directions: φ* and an orthonormal basis of its complement (Gram-Schmidt on the
-            // unit vectors, dropping the one that becomes dependent).
-            let mut weight_basis = vec![phi.clone()];
-            for i in 0..layout.rules {
+            // Weight directions over the free weights (those not held at a bound): φ* restricted
+            // to them and an orthonormal basis of its complement there (Gram-Schmidt on the unit
+            // vectors, dropping the one that becomes dependent).
+            let free: Vec<usize> = (0..layout.rules)
+                .filter(|i| !eq.held_weights.contains(&(m, *i)))
+                .collect();
+            let mut phi_free = DVector::zeros(layout.rules);
+            for &i in &free {
+                phi_free[i] = phi[i];
+            }
+            let mut weight_basis = vec![phi_free.normalize()];
+            for &i in &free {
                 let mut e = DVector::zeros(layout.rules);
                 e[i] = 1.0;
                 for b in &weight_basis {
@@ -542,6 +576,9 @@ pub fn linearise(model: &mut LoopModel, eq: &Equilibrium) -> Result<Linearisatio
                 .weights
                 .iter_mut()
                 .for_each(|w| *w = 0.0);
+        }
+        for &(m, i) in &eq.held_weights {
+            next.controller.muscles[m].weights[i] = template.controller.muscles[m].weights[i];
         }
         Ok(flatten(&next).0)
     };
