@@ -362,22 +362,41 @@ impl<'a> Driver<'a> {
 
     fn execute(&mut self, op: &Op) -> Checked {
         let slot = op.slot();
+        let traced = std::env::var_os(TRACE).is_some();
         if let Op::Instantiate { how, .. } = op {
-            return self.instantiate(slot, *how);
+            let made = self.instantiate(slot, *how);
+            if traced {
+                let what = if self.slots[slot].is_some() {
+                    "an instance"
+                } else {
+                    "NULL"
+                };
+                eprintln!("{op} -> {what}");
+            }
+            return made;
         }
         if self.slots[slot].is_none() {
+            if traced {
+                eprintln!("{op} -> called with a NULL instance");
+            }
             return self.on_null_instance(op);
         }
         if let Op::FreeInstance { .. } = op {
+            if traced {
+                eprintln!("{op}");
+            }
             let s = self.slots[slot].take().expect("live slot");
             check_log(&s.instance.messages())?;
             self.forget_states_of(s.id);
             return Ok(());
         }
         let Some((status, refuse, update)) = self.call(op)? else {
+            if traced {
+                eprintln!("{op} -> no function in this FMI version");
+            }
             return Ok(());
         };
-        if std::env::var_os(TRACE).is_some() {
+        if traced {
             let messages = self.slots[slot].as_ref().map(|s| s.instance.messages());
             eprintln!("{op} -> {} {messages:?}", self.name(status));
         }
