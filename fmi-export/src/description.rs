@@ -1,5 +1,6 @@
 //! The model's description built once from the variable table: value-reference dispatch data, the
-//! `modelDescription.xml` text (quick-xml) and its deterministic GUID.
+//! `modelDescription.xml` text (quick-xml) and its deterministic GUID. An instance needs the
+//! GUID, not the texts: those are written when first asked for.
 
 use crate::logging::{Category, LOG_ALL, LOG_ALL_DESCRIPTION};
 use crate::model::{Model, ModelInfo};
@@ -8,6 +9,7 @@ use crate::variables::{Causality, DirectInputs, Initial, Kind, Variable};
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use std::io;
+use std::sync::OnceLock;
 
 /// Namespace of the GUIDs: UUID v5 of the name `spine-cosim/fmi-export/modelDescription`.
 fn guid_namespace() -> uuid::Uuid {
@@ -26,8 +28,8 @@ pub struct Described<M> {
     /// Per value reference: the value references of the inputs the variable reads directly,
     /// ascending (empty for every variable that is not an output).
     pub direct_inputs: Vec<Vec<u32>>,
-    xml: String,
-    xml3: String,
+    xml: OnceLock<String>,
+    xml3: OnceLock<String>,
     guid: String,
 }
 
@@ -45,23 +47,43 @@ impl<M: Model> Described<M> {
             "{{{}}}",
             uuid::Uuid::new_v5(&guid_namespace(), unguided.as_bytes())
         );
-        let xml = write_xml(&info, &variables, &direct_inputs, &defaults, &guid)
-            .map_err(|e| e.to_string())?;
-        let xml3 = crate::fmi3::description::write_xml(
-            &info,
-            &variables,
-            &direct_inputs,
-            &defaults,
-            &guid,
-        )
-        .map_err(|e| e.to_string())?;
         Ok(Described {
             info,
             variables,
             direct_inputs,
-            xml,
-            xml3,
+            xml: OnceLock::new(),
+            xml3: OnceLock::new(),
             guid,
+        })
+    }
+
+    /// The `modelDescription.xml` text.
+    pub fn model_description_xml(&self) -> &str {
+        self.xml.get_or_init(|| {
+            let defaults = M::new();
+            write_xml(
+                &self.info,
+                &self.variables,
+                &self.direct_inputs,
+                &defaults,
+                &self.guid,
+            )
+            .unwrap_or_else(written_once)
+        })
+    }
+
+    /// The FMI 3.0 `modelDescription.xml` text (its instantiationToken is [`Described::guid`]).
+    pub fn model_description_xml3(&self) -> &str {
+        self.xml3.get_or_init(|| {
+            let defaults = M::new();
+            crate::fmi3::description::write_xml(
+                &self.info,
+                &self.variables,
+                &self.direct_inputs,
+                &defaults,
+                &self.guid,
+            )
+            .unwrap_or_else(written_once)
         })
     }
 
@@ -84,17 +106,15 @@ impl<M: Model> Default for Described<M> {
     }
 }
 
+/// Writing into memory fails only on a table the writer cannot express, which [`Described::try_new`]
+/// has written once already (the text without its GUID); the texts are written outside the C
+/// functions (tests, the build of the archives), where a panic names the model.
+#[cold]
+fn written_once(e: impl std::fmt::Display) -> String {
+    panic!("the description written once at construction cannot be written again: {e}")
+}
+
 impl<M> Described<M> {
-    /// The `modelDescription.xml` text.
-    pub fn model_description_xml(&self) -> &str {
-        &self.xml
-    }
-
-    /// The FMI 3.0 `modelDescription.xml` text (its instantiationToken is [`Described::guid`]).
-    pub fn model_description_xml3(&self) -> &str {
-        &self.xml3
-    }
-
     /// The GUID: `{UUID v5}` of the modelDescription written with an empty guid.
     pub fn guid(&self) -> &str {
         &self.guid
