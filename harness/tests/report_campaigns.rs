@@ -68,6 +68,11 @@ fn the_checked_in_campaigns_are_in_the_report_with_every_bound_and_their_figures
     }
     assert!(envelope.contains("--at "), "the bracketing runs' commands");
     assert!(envelope.contains("### Where the campaign ran"));
+    let stability = section(envelope, "### Closed-loop stability, linearised");
+    assert!(
+        !stability.contains("`stability.md` is missing") && stability.lines().count() > 10,
+        "the checked-in stability analysis is embedded:\n{stability}"
+    );
     let links = local_links(envelope, out.path());
     assert!(
         links.iter().any(|l| l.ends_with("envelope.png")),
@@ -162,7 +167,11 @@ fn a_missing_or_corrupt_campaign_file_is_one_line_and_the_rest_is_written() {
         "{}",
         line(&mislabelled)
     );
-    assert!(envelope.contains("`FINDINGS.md` is missing"));
+    assert!(envelope.contains("`FINDINGS.md` is missing (run `cargo xtask envelope`)"));
+    assert!(envelope.contains(
+        "`stability.md` is missing (run `cargo run --release -p fmu-controller --example \
+         closed_loop_spectrum`)"
+    ));
     assert!(envelope.contains("Figure missing"));
     // The files that were read are still tabled, the broken ones are not.
     assert!(envelope.contains("| 3 | NeuroFuzzyController | jacobi | "));

@@ -177,6 +177,9 @@ pub struct EnvelopeCampaign {
     pub figure: bool,
     /// What the campaign says about the paper's untested claims (`FINDINGS.md`), or why not.
     pub findings: Option<Result<String, String>>,
+    /// The closed loop's linear stability checked against the brackets (`stability.md`), or why
+    /// not.
+    pub stability: Option<Result<String, String>>,
 }
 
 /// The shipped parameter studies' report section, read from their directory.
@@ -201,6 +204,11 @@ pub struct Campaigns {
 pub const ENVELOPE_FIGURE: &str = "envelope.png";
 /// File name of the campaign's statement of what holds.
 pub const FINDINGS_FILE: &str = "FINDINGS.md";
+/// File name of the closed loop's linear stability analysis.
+pub const STABILITY_FILE: &str = "stability.md";
+/// The command that writes the stability analysis.
+const STABILITY_PRODUCER: &str =
+    "cargo run --release -p fmu-controller --example closed_loop_spectrum";
 /// File name of the studies' report section.
 pub const STUDIES_SECTION_FILE: &str = "report.md";
 
@@ -245,6 +253,7 @@ impl EnvelopeCampaign {
             })
             .collect();
         let findings = Some(read_text(&dir.join(FINDINGS_FILE), ENVELOPE_PRODUCER));
+        let stability = Some(read_text(&dir.join(STABILITY_FILE), STABILITY_PRODUCER));
         EnvelopeCampaign {
             dir: dir.to_path_buf(),
             link: relative_link(report_dir, dir),
@@ -252,6 +261,7 @@ impl EnvelopeCampaign {
             preactivation,
             figure: dir.join(ENVELOPE_FIGURE).is_file(),
             findings,
+            stability,
         }
     }
 

@@ -6,7 +6,7 @@ use std::fmt::Write;
 
 use super::campaign::{
     BOUNDS, BoundRun, CONTROLLERS, CaseSearch, ENVELOPE_FIGURE, EnvelopeCampaign, FINDINGS_FILE,
-    ORDERS, PreactivationSweep, Read, StudiesSection, rebase_links,
+    ORDERS, PreactivationSweep, Read, STABILITY_FILE, StudiesSection, rebase_links,
 };
 use crate::envelope::Finding;
 
@@ -65,26 +65,57 @@ pub fn envelope_section(o: &mut String, campaign: Option<&EnvelopeCampaign>) {
         commands(o, &runs);
     }
     preactivation(o, c);
+    stability(o, c);
     provenance(o, c);
 }
 
 fn findings(o: &mut String, c: &EnvelopeCampaign) {
     let _ = writeln!(o, "### What holds of the paper's untested claims\n");
-    match &c.findings {
+    embedded(o, FINDINGS_FILE, c.findings.as_ref(), &c.link);
+}
+
+fn stability(o: &mut String, c: &EnvelopeCampaign) {
+    let _ = writeln!(o, "### Closed-loop stability, linearised\n");
+    embedded(o, STABILITY_FILE, c.stability.as_ref(), &c.link);
+}
+
+/// A Markdown file of the campaign as a subsection: its title dropped, its headings two levels
+/// down (under the subsection's), its links rebased; or the line saying why it is not there.
+fn embedded(o: &mut String, file: &str, text: Option<&Result<String, String>>, link: &str) {
+    match text {
         Some(Ok(text)) => {
             let body = match text.split_once('\n') {
                 Some((first, rest)) if first.starts_with("# ") => rest,
                 _ => text.as_str(),
             };
-            let _ = writeln!(o, "{}\n", rebase_links(body.trim(), &c.link));
+            let _ = writeln!(o, "{}\n", demoted(&rebase_links(body.trim(), link)));
         }
         Some(Err(why)) => {
-            let _ = writeln!(o, "`{FINDINGS_FILE}` {why}.\n");
+            let _ = writeln!(o, "`{file}` {why}.\n");
         }
         None => {
-            let _ = writeln!(o, "`{FINDINGS_FILE}` was not read.\n");
+            let _ = writeln!(o, "`{file}` was not read.\n");
         }
     }
+}
+
+/// `markdown` with every heading outside code blocks two levels down (`## x` → `#### x`).
+fn demoted(markdown: &str) -> String {
+    let mut fenced = false;
+    let lines: Vec<String> = markdown
+        .lines()
+        .map(|line| {
+            if line.trim_start().starts_with("```") {
+                fenced = !fenced;
+            }
+            if !fenced && line.starts_with('#') {
+                format!("##{line}")
+            } else {
+                line.to_string()
+            }
+        })
+        .collect();
+    lines.join("\n")
 }
 
 fn escaped(text: &str) -> String {
@@ -457,6 +488,15 @@ mod tests {
                  spine became unstable, the simulation must stop: unstable at t = 1.1597 s: node L4";
         assert_eq!(verdict_cell(d, 80), "unstable at t = 1.1597 s: node L4");
         assert_eq!(verdict_cell("peak |e| 2.5 mm", 80), "peak \\|e\\| 2.5 mm");
+    }
+
+    #[test]
+    fn embedded_headings_go_two_levels_down_outside_code() {
+        let md = "## The map\ntext\n```\n# a shell comment\n```\n### Detail";
+        assert_eq!(
+            demoted(md),
+            "#### The map\ntext\n```\n# a shell comment\n```\n##### Detail"
+        );
     }
 
     #[test]
