@@ -6,8 +6,9 @@
 #
 # The exchange order is the first argument: jacobi (the default: <bound>-<controller>.json) or
 # gauss-seidel (plant first: <bound>-<controller>.gauss-seidel.json). BOUNDS and CONTROLLERS
-# (space-separated) restrict the campaign to a subset. Run from the repository root after
-# `cargo xtask dist` and a release build (`cargo xtask envelope` does all of it).
+# (space-separated) restrict the campaign to a subset, ENVELOPE_OUT writes elsewhere. Run from the
+# repository root after `cargo xtask dist` and a release build (`cargo xtask envelope` does all of
+# it).
 set -e
 ALG=${1:-jacobi}
 case $ALG in
@@ -16,7 +17,7 @@ case $ALG in
   *) echo "campaign.sh: unknown exchange order '$ALG' (allowed: jacobi, gauss-seidel)" >&2; exit 2 ;;
 esac
 B=${SPINE_COSIM:-./target/release/spine-cosim}
-O=results/envelope
+O=${ENVELOPE_OUT:-results/envelope}
 COMMIT=$(git rev-parse HEAD)
 if [ -z "$(git status --porcelain)" ]; then CLEAN=true; else CLEAN=false; fi
 
