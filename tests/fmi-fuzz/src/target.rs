@@ -441,3 +441,60 @@ fn parse_description2(xml: &str) -> Result<(Layout, Declared)> {
         },
     ))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The checked-in descriptions of an FMU, FMI 2.0 and FMI 3.0.
+    fn descriptions(id: &str) -> (String, String) {
+        // CARGO_MANIFEST_DIR as cargo test sets it when running, so that a binary built in
+        // another checkout reads this one's files.
+        let crate_dir = std::env::var_os("CARGO_MANIFEST_DIR")
+            .map_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")), PathBuf::from);
+        let root = crate_dir.join("../../modelDescription");
+        let read = |p: PathBuf| {
+            std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+        };
+        (
+            read(root.join(id).join("modelDescription.xml")),
+            read(root.join(id).join("fmi3/modelDescription.xml")),
+        )
+    }
+
+    /// Both versions' descriptions of each FMU give the fuzzer the same variables (the FMI 3.0
+    /// `time` aside, at the value reference after the table), token and steps.
+    #[test]
+    fn an_fmu_reads_the_same_in_both_versions() {
+        for id in [
+            "SpinePlant",
+            "NeuroFuzzyController",
+            "PidController",
+            "TransportDelay",
+        ] {
+            let (xml2, xml3) = descriptions(id);
+            let (layout2, declared2) = parse_description(&xml2).unwrap();
+            let (layout3, declared3) = parse_description(&xml3).unwrap();
+            assert_eq!(declared2.version, Version::Fmi2, "{id}");
+            assert_eq!(declared3.version, Version::Fmi3, "{id}");
+            assert_eq!(declared2.time_vr, None, "{id}");
+            assert_eq!(
+                declared3.time_vr,
+                Some(layout3.variables.len() as u32),
+                "{id}"
+            );
+            assert_eq!(layout3.variables, layout2.variables, "{id}");
+            assert_eq!(layout3.model_identifier, layout2.model_identifier, "{id}");
+            assert_eq!(layout3.guid, layout2.guid, "{id}");
+            assert_eq!(declared3.step_s, declared2.step_s, "{id}");
+            assert!(declared2.max_step_s.is_some(), "{id}");
+            assert_eq!(declared3.max_step_s, declared2.max_step_s, "{id}");
+        }
+    }
+
+    #[test]
+    fn a_version_other_than_2_or_3_is_refused() {
+        let e = parse_description("<fmiModelDescription fmiVersion=\"1.0\"/>").unwrap_err();
+        assert!(e.to_string().contains("\"1.0\""), "{e}");
+    }
+}
