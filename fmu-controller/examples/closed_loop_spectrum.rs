@@ -57,6 +57,8 @@ struct Point {
     delay_s: f64,
     /// The bisection's verdict for this run ("holds" / "fails"), and its one-line detail.
     bisection: Option<(bool, String)>,
+    /// Gauss-Seidel with the plant first instead of Jacobi.
+    plant_first: bool,
 }
 
 /// A bracket's holding and failing values, each with its run's one-line detail.
@@ -90,28 +92,62 @@ fn points(case: u8) -> Result<Vec<Point>, String> {
         bracket("results/envelope/stiffness-NeuroFuzzyController.json", case)?;
     let ((d_hold, d_hold_d), (d_fail, d_fail_d)) =
         bracket("results/envelope/delay-NeuroFuzzyController.json", case)?;
-    let p = |kind, f, d, b| Point {
+    // The Gauss-Seidel (plant first) stiffness bracket. Its delay bracket needs no map of its
+    // own: Gauss-Seidel with k steps is Jacobi with k − 2 (see `LoopModel::plant_first`).
+    let ((g_hold, g_hold_d), (g_fail, g_fail_d)) = bracket(
+        "results/envelope/stiffness-NeuroFuzzyController.gauss-seidel.json",
+        case,
+    )?;
+    let p = |kind, f, d, b, plant_first| Point {
         case,
         kind,
         stiffness_factor: f,
         delay_s: d,
         bisection: b,
+        plant_first,
     };
     Ok(vec![
-        p("default", 1.0, 0.0, None),
-        p("stiffness_holds", f_hold, 0.0, Some((true, f_hold_d))),
-        p("stiffness_fails", f_fail, 0.0, Some((false, f_fail_d))),
-        p("delay_holds", 1.0, d_hold, Some((true, d_hold_d))),
-        p("delay_fails", 1.0, d_fail, Some((false, d_fail_d))),
+        p("default", 1.0, 0.0, None, false),
+        p(
+            "stiffness_holds",
+            f_hold,
+            0.0,
+            Some((true, f_hold_d)),
+            false,
+        ),
+        p(
+            "stiffness_fails",
+            f_fail,
+            0.0,
+            Some((false, f_fail_d)),
+            false,
+        ),
+        p("delay_holds", 1.0, d_hold, Some((true, d_hold_d)), false),
+        p("delay_fails", 1.0, d_fail, Some((false, d_fail_d)), false),
+        p("gs_default", 1.0, 0.0, None, true),
+        p(
+            "gs_stiffness_holds",
+            g_hold,
+            0.0,
+            Some((true, g_hold_d)),
+            true,
+        ),
+        p(
+            "gs_stiffness_fails",
+            g_fail,
+            0.0,
+            Some((false, g_fail_d)),
+            true,
+        ),
     ])
 }
 
-fn model(case: u8, f: f64, k: usize) -> Result<LoopModel, String> {
+fn model(case: u8, f: f64, k: usize, plant_first: bool) -> Result<LoopModel, String> {
     let params = PlantParams {
         stiffness_factor: f,
         ..PlantParams::case(case).map_err(|e| e.to_string())?
     };
-    LoopModel::new(params, DEFAULT_EXCHANGE_STEP_S, k)
+    LoopModel::new(params, DEFAULT_EXCHANGE_STEP_S, k).map(|m| LoopModel { plant_first, ..m })
 }
 
 /// The run from rest: the end state, or the failure time and message; and |e| at the end.
@@ -226,7 +262,7 @@ fn evaluate(
 ) -> Result<Value, String> {
     let h = DEFAULT_EXCHANGE_STEP_S;
     let k = delay_steps(point.delay_s, h);
-    let mut m = model(point.case, point.stiffness_factor, k)?;
+    let mut m = model(point.case, point.stiffness_factor, k, point.plant_first)?;
     let eq: Equilibrium = m.equilibrium(shape, RUN_S)?;
     let mut precise = m.precise()?;
     let lin = linearise(&mut precise, &eq)?;
@@ -301,6 +337,7 @@ fn evaluate(
         "case": point.case,
         "controller": "NeuroFuzzyController",
         "point": point.kind,
+        "exchange": if point.plant_first { "gauss-seidel (plant first)" } else { "jacobi" },
         "stiffness_factor": point.stiffness_factor,
         "delay_s": point.delay_s,
         "delay_steps": k,
@@ -374,6 +411,7 @@ fn main() -> Result<(), String> {
                 case,
                 p.stiffness_factor,
                 delay_steps(p.delay_s, DEFAULT_EXCHANGE_STEP_S),
+                p.plant_first,
             )?;
             rests.push(run_from_rest(&mut m));
         }
@@ -385,6 +423,7 @@ fn main() -> Result<(), String> {
                 match p.kind {
                     "stiffness_fails" => 1,
                     "delay_fails" => 3,
+                    "gs_stiffness_fails" => 6,
                     _ => 0,
                 }
             };
@@ -404,6 +443,7 @@ fn main() -> Result<(), String> {
                         "case": case,
                         "controller": "NeuroFuzzyController",
                         "point": p.kind,
+                        "exchange": if p.plant_first { "gauss-seidel (plant first)" } else { "jacobi" },
                         "stiffness_factor": p.stiffness_factor,
                         "delay_s": p.delay_s,
                         "delay_steps": delay_steps(p.delay_s, DEFAULT_EXCHANGE_STEP_S),

@@ -239,3 +239,33 @@ fn the_loop_map_with_a_delay_reproduces_the_fmu_run() {
         "{message}"
     );
 }
+
+#[test]
+fn the_plant_first_map_reproduces_the_gauss_seidel_fmu_run() {
+    // results/envelope/stiffness-NeuroFuzzyController.gauss-seidel.json, case 1: stiffness factor
+    // 0.11863661590503344 under Gauss-Seidel (plant first) stops at t = 7.8924 s, "node L1
+    // deflected 5.000027613335092 mm laterally" (Jacobi: the same step, 5.000150267558668 mm).
+    let params = PlantParams {
+        stiffness_factor: 0.118_636_615_905_033_44,
+        ..PlantParams::case(1).unwrap()
+    };
+    let mut model = LoopModel::new(params, DEFAULT_EXCHANGE_STEP_S, 0).unwrap();
+    model.plant_first = true;
+    let mut x = model.initial_state();
+    let mut stopped = None;
+    for n in 0..80_000 {
+        match model.step(&x) {
+            Ok(next) => x = next,
+            Err(e) => {
+                stopped = Some((n, e));
+                break;
+            }
+        }
+    }
+    let (n, message) = stopped.expect("the plant-first run must stop");
+    assert_eq!(n, 78_924, "{message}");
+    assert!(
+        message.contains("node L1 deflected 5.0000276133"),
+        "{message}"
+    );
+}

@@ -63,6 +63,12 @@ pub struct LoopModel {
     pub h_s: f64,
     /// Plant → controller delay in whole communication steps (k).
     pub delay_steps: usize,
+    /// Gauss-Seidel with the plant first instead of Jacobi (no delay only): the plant advances
+    /// with α = w_n φ(z_n) and the controller then learns from z_{n+1}, the plant's output after
+    /// its step. With a TransportDelay in the loop, Gauss-Seidel (plant, delay, controller) with
+    /// k steps is Jacobi with k − 2: the delay then samples z_{n+1} at t_n and the controller
+    /// reads the delay after its step.
+    pub plant_first: bool,
 }
 
 /// The measurement the plant sends at a state: lateral positions (mm) and velocities (mm/s).
@@ -90,6 +96,7 @@ impl LoopModel {
                 .map_err(|e| e.to_string())?,
             h_s,
             delay_steps,
+            plant_first: false,
         })
     }
 
@@ -111,6 +118,10 @@ impl LoopModel {
             self.h_s,
             self.delay_steps,
         )
+        .map(|m| LoopModel {
+            plant_first: self.plant_first,
+            ..m
+        })
     }
 
     /// The state at rest in the reference shape, the controller in its initial state, every held
@@ -136,11 +147,14 @@ impl LoopModel {
             .set_state(x.controller.clone())
             .map_err(|e| e.to_string())?;
         let now = measurement(&self.plant, &x.plant);
-        let learned_from = if k == 0 { now } else { x.history[k - 1] };
+        if self.plant_first && k > 0 {
+            return Err("the plant-first map has no delay (it is Jacobi with k − 2)".into());
+        }
+        let seen = if self.plant_first { now } else { x.history[k] };
         let inputs = PlantInputs {
             activation: self
                 .controller
-                .activations(&x.history[k])
+                .activations(&seen)
                 .map_err(|e| e.to_string())?,
             ..PlantInputs::default()
         };
@@ -153,6 +167,13 @@ impl LoopModel {
         self.plant
             .advance(&mut plant, &inputs, step)
             .map_err(|e| e.to_string())?;
+        let learned_from = if self.plant_first {
+            measurement(&self.plant, &plant)
+        } else if k == 0 {
+            now
+        } else {
+            x.history[k - 1]
+        };
         self.controller
             .step(&learned_from, step)
             .map_err(|e| e.to_string())?;
