@@ -96,3 +96,48 @@ def test_a_worker_without_the_binary_co_simulates_to_the_same_steady_forces(stat
                 f"co-simulated, {statics[f'force_{m}']:.3f} N static inverse"
             )
     print(f"\nstatic shortcut vs 30 s co-simulation, 2 perturbed samples: max |dF| = {worst:.3g} N")
+
+
+def rust_spec_data(method: str) -> dict:
+    """Two short transient samples of case 3 (EI, an offset and the learning rate changed)."""
+    return {
+        "title": f"the Rust master against the fmpy master ({method})",
+        "cases": [3],
+        "fmus": {"plant": str(fmu_path("SpinePlant")), "controller": str(fmu_path("NeuroFuzzyController"))},
+        "simulation": {"method": method, "stop": 0.4, "step": 1e-4},
+        "design": {"method": "grid"},
+        "parameters": {
+            "plant.beam.EI": {"values": [1.6e6, 2.2e6]},
+            "offset.L2": {"values": [0.1]},
+            "controller.controller.eta": {"values": [1.5]},
+        },
+        "outputs": {
+            "peak_error": {"of": "error.*", "combine": "max_abs", "take": "max"},
+            "late_peak_error": {"of": "error.*", "combine": "max_abs", "take": "max", "window": [0.2, 0.4]},
+            "peak_muscle_force": {"of": "plant.muscle.*.force", "combine": "max", "take": "max"},
+            "compression_L5_S1": {"of": "plant.segment.L5_S1.compression"},
+        },
+    }
+
+
+def test_spine_cosim_samples_equal_the_fmpy_masters_bit_for_bit(binary, tmp_path, monkeypatch):
+    """method = "spine-cosim" runs each sample with `spine-cosim run` (the shipped transient
+    study does, for speed); its outputs must be the fmpy master's exactly, and a worker without
+    the binary must run the fmpy master instead and say so."""
+    monkeypatch.setenv("SPINE_COSIM", str(binary))
+    rust_spec = parse_spec(rust_spec_data("spine-cosim"), tmp_path / "rust.toml")
+    rust = run_study(rust_spec, tmp_path / "rust.csv", serial=True).rows
+    fmpy_spec = parse_spec(rust_spec_data("cosimulation"), tmp_path / "fmpy.toml")
+    fmpy = run_study(fmpy_spec, tmp_path / "fmpy.csv", serial=True).rows
+    assert [r["status"] for r in rust + fmpy] == ["ok"] * 4, rust + fmpy
+    assert [r["method"] for r in rust] == ["spine-cosim"] * 2 and [r["method"] for r in fmpy] == ["cosimulation"] * 2
+    names = list(rust_spec_data("x")["outputs"])
+    assert [[r[n] for n in names] for r in rust] == [[r[n] for n in names] for r in fmpy]
+    assert rust[0]["compression_L5_S1"] != rust[1]["compression_L5_S1"], "the EI override must reach the run"
+
+    monkeypatch.setenv("SPINE_COSIM", str(tmp_path / "no-spine-cosim-here"))
+    fallback = run_study(parse_spec(rust_spec_data("spine-cosim"), tmp_path / "fallback.toml"),
+                         tmp_path / "fallback.csv", serial=True).rows
+    assert [r["method"] for r in fallback] == ["cosimulation"] * 2
+    assert all("co-simulated instead of spine-cosim" in r["reason"] for r in fallback), fallback
+    assert [[r[n] for n in names] for r in fallback] == [[r[n] for n in names] for r in fmpy]

@@ -4,6 +4,10 @@ static inverse from `spine-cosim statics --json` when only the steady state is a
 back to the co-simulation where the binary is absent). Returns the sample's status, reason and
 outputs; never raises for a failure of the sample itself.
 
+With method `spine-cosim` the same co-simulation is run by the Rust master (`spine-cosim run`,
+whose rows equal the fmpy master's bit for bit: tests/fmpy/test_cosim_fmpy.py), a few times faster
+than the fmpy loop; a worker without the binary runs it on the fmpy master instead.
+
 Statuses: `ok`; `discard` (an FMU returned fmi2Discard from a step: e.g. the plant found the column
 unstable); `fmi-error` (an FMU returned fmi2Error or fmi2Fatal); `statics-error` (`spine-cosim
 statics` found no solution or refused the input); `error` (anything else the sample raised).
@@ -11,8 +15,10 @@ statics` found no solution or refused the input); `error` (anything else the sam
 
 from __future__ import annotations
 
+import csv
 import json
 import subprocess
+import tempfile
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -31,6 +37,9 @@ UNPACKED = UnpackedFmus()
 
 STATICS_TIMEOUT_S = 300.0
 """Longest a `spine-cosim statics` call may take (it takes well under a second)."""
+
+RUN_TIMEOUT_S = 3600.0
+"""Longest a `spine-cosim run` of one sample may take (a 20 s run at 0.1 ms takes about 2 s)."""
 
 
 @dataclass(frozen=True)
@@ -75,13 +84,14 @@ def run_sample(task, fmus: dict) -> dict:
     started = time.perf_counter()
     if isinstance(task, dict):
         task = SampleTask.from_plain(task)
-    if task.method == "statics":
+    if task.method in ("statics", "spine-cosim"):
         binary = find_spine_cosim()
         if binary is not None:
-            result = _statics(task, binary)
+            result = _statics(task, binary) if task.method == "statics" else _rust_cosimulation(task, fmus, binary)
         else:
             result = _cosimulation(task, fmus)
-            result["reason"] = result["reason"] or "spine-cosim not found on this worker: co-simulated instead of statics"
+            result["reason"] = result["reason"] or (
+                f"spine-cosim not found on this worker: co-simulated instead of {task.method} (on the fmpy master)")
     else:
         result = _cosimulation(task, fmus)
     result["wall_s"] = time.perf_counter() - started
@@ -196,6 +206,38 @@ def _targets(task: SampleTask) -> list[float]:
             if instance == "controller" and variable == f"target.{node}.z":
                 targets[k] = value
     return targets
+
+
+def run_arguments(task: SampleTask, fmus: dict, out: Path) -> list[str]:
+    """The `spine-cosim run` arguments of a sample: the spine system of `fmus`, its case, the
+    experiment, one `--set` per setting, the CSV to write."""
+    e = task.experiment
+    arguments = ["run", "--plant", str(fmus["plant"]), "--controller", str(fmus["controller"]),
+                 "--case", str(task.case), "--start", repr(e.start), "--stop", repr(e.stop), "--step", repr(e.step),
+                 "--algorithm", e.algorithm, "--record-every", str(e.every())]
+    for instance, variable, value in task.settings:
+        arguments += ["--set", f"{instance}.{variable}={float(value)!r}"]
+    return arguments + ["--out", str(out)]
+
+
+def _rust_cosimulation(task: SampleTask, fmus: dict, binary: Path) -> dict:
+    with tempfile.TemporaryDirectory(prefix="spine-sample-") as folder:
+        out = Path(folder) / "run.csv"
+        try:
+            done = subprocess.run([str(binary), *run_arguments(task, fmus, out)], capture_output=True, text=True,
+                                  timeout=RUN_TIMEOUT_S)
+        except (OSError, subprocess.TimeoutExpired) as error:
+            return _row("error", f"{binary}: {error}", "spine-cosim", None, task)
+        if done.returncode != 0:
+            lines = done.stderr.strip().splitlines() or [f"exit status {done.returncode}"]
+            status = "discard" if "Discard" in lines[-1] else "fmi-error"
+            return _row(status, lines[-1], "spine-cosim", None, task)
+        with out.open(newline="", encoding="utf-8") as f:
+            reader = csv.reader(f)
+            header = next(reader)
+            rows = [[float(x) for x in row] for row in reader]
+    results = Results(header[1:], ["Real"] * (len(header) - 1), rows)
+    return _row("ok", "", "spine-cosim", reduce_results(task.outputs, results, _targets(task)), task)
 
 
 def _statics(task: SampleTask, binary: Path) -> dict:

@@ -17,7 +17,8 @@ mm, N, s, ...):
     step = 0.0001                      # s, communication step (default: the FMUs' 0.1 ms)
     algorithm = "jacobi"               # or "gauss-seidel"
     record_every = 10                  # steps between recorded rows (default: every 10 ms)
-    method = "cosimulation"            # or "statics": steady state from `spine-cosim statics`
+    method = "cosimulation"            # fmpy; "spine-cosim": the same run by `spine-cosim run`;
+                                       # "statics": steady state from `spine-cosim statics`
 
     [design]
     method = "grid"                    # grid | sobol | morris
@@ -76,7 +77,9 @@ ERROR_PREFIX = "error."
 DESIGNS = ("grid", "sobol", "morris")
 COMBINES = ("sum", "max", "min", "max_abs")
 TAKES = ("end", "max", "min", "max_abs", "time_of_max", "time_of_min", "time_of_max_abs")
-METHODS = ("cosimulation", "statics")
+METHODS = ("cosimulation", "spine-cosim", "statics")
+"""`cosimulation`: the fmpy master; `spine-cosim`: the same co-simulation by the Rust master
+(`spine-cosim run`, bit-identical to the fmpy master's, faster); `statics`: the static inverse."""
 
 
 class SpecError(ValueError):
