@@ -19,7 +19,8 @@ esac
 B=${SPINE_COSIM:-./target/release/spine-cosim}
 O=${ENVELOPE_OUT:-results/envelope}
 COMMIT=$(git rev-parse HEAD)
-if [ -z "$(git status --porcelain)" ]; then CLEAN=true; else CLEAN=false; fi
+# Whether the tree has uncommitted changes, the campaign's own outputs aside.
+if [ -z "$(git status --porcelain -- . ':!results/envelope')" ]; then CLEAN=true; else CLEAN=false; fi
 
 # The JSON object of FMU file name -> SHA-256 for the files given.
 hashes() {

@@ -77,7 +77,8 @@ def main():
         "order": a.order,
         "provenance": {
             "commit": a.commit or git("rev-parse", "HEAD"),
-            "tree_clean": None if a.commit else git("status", "--porcelain") == "",
+            # The campaign's own outputs do not count: they are what is being written.
+            "tree_clean": None if a.commit else git("status", "--porcelain", "--", ".", f":!{OUT}") == "",
             "fmus": {f: sha256(f"dist/{f}") for f in fmus},
             "wall_s": round(time.monotonic() - started, 1),
             "finished": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
