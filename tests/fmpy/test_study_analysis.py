@@ -22,7 +22,7 @@ from spine_fmpy.study import band, load_spec, samples  # noqa: E402
 from spine_fmpy.study.shipped import BAND, SENSITIVITY, STEADY, STUDIES  # noqa: E402
 
 
-@pytest.mark.parametrize("name,count", [(BAND, 5 * 3**5), (SENSITIVITY, 512 * (8 + 2)), (STEADY, 256 * (8 + 2))])
+@pytest.mark.parametrize("name,count", [(BAND, 5 * 3**5), (SENSITIVITY, 1024 * (8 + 2)), (STEADY, 1024 * (8 + 2))])
 def test_the_shipped_specs_validate_against_the_fmus(name, count):
     fmu_path("SpinePlant"), fmu_path("NeuroFuzzyController")
     spec = load_spec(STUDIES / f"{name}.toml", dist_dir())
@@ -46,9 +46,9 @@ def test_grouped_sobol_indices_of_a_known_function_are_found_with_narrow_interva
     y = 2·EI/EI₀ + Σ offsets, whose indices are known: Var(2·EI/EI₀) = 4·0.5²/12 = 1/12 (EI
     uniform over ±25 %), Var(Σ offsets) = 5·0.4²/12 = 1/15, so S(EI) = 5/9, S(offsets) = 4/9, the
     rest 0, additive (S1 = ST). The estimates must lie within their own 95 % intervals of these,
-    and the half-widths stay below 0.1: SALib's bootstrap gives 0.06-0.08 at the shipped
-    n = 512 for indices near 0.5 (0.08-0.12 at n = 256; 0 for the factors y does not depend on),
-    so a design or grouping that lost samples or mixed factors up fails here."""
+    and the half-widths stay below 0.08: SALib's bootstrap gives 0.04-0.06 at the shipped
+    n = 1024 for indices near 0.5 (0.06-0.08 at n = 512, 0.08-0.12 at n = 256; 0 for the factors
+    y does not depend on), so a design or grouping that lost samples or mixed factors up fails here."""
     from spine_fmpy.study import sensitivity
 
     fmu_path("SpinePlant"), fmu_path("NeuroFuzzyController")
@@ -70,7 +70,7 @@ def test_grouped_sobol_indices_of_a_known_function_are_found_with_narrow_interva
         for key in ("S1", "ST"):
             value, half = result[key][i], result[f"{key}_conf"][i]
             assert abs(value - expected.get(factor, 0.0)) <= half + 1e-3, (factor, key, value, half)
-            assert half < 0.1, (factor, key, half)
+            assert half < 0.08, (factor, key, half)
 
 
 def test_table3_control_columns_equal_the_rust_reference():

@@ -45,9 +45,10 @@ LABELS = {
     "peak_muscle_force": "peak muscle force over the run, any muscle (N)",
 }
 
-THROUGHPUT_BASE_SAMPLES = 2
-"""Base samples of the throughput measurement: 2·(12 + 2) = 28 co-simulations of the transient
-sensitivity study."""
+THROUGHPUT_BASE_SAMPLES = 8
+"""Base samples of the throughput measurement: 8·(8 + 2) = 80 co-simulations of the transient
+sensitivity study's design, on the fmpy master (the engine's default route; the study itself runs
+on the Rust master): enough that the cluster's start is a small part of its time."""
 
 THROUGHPUT_STOP_S = 3.0
 """Simulated time of each throughput sample (s): the transient study's own. With 1 s samples the
@@ -172,12 +173,13 @@ def _run_facts(report) -> dict:
 
 def throughput(out: Path, quick: bool, workers: int | None, dist: Path | None) -> dict:
     """The same samples (the transient sensitivity study at n = THROUGHPUT_BASE_SAMPLES, each
-    THROUGHPUT_STOP_S long) serially and on a LocalCluster: samples per second of each, measured
-    now (fresh files, nothing reused)."""
+    THROUGHPUT_STOP_S long, on the fmpy master) serially and on a LocalCluster: samples per second
+    of each, measured now (fresh files, nothing reused)."""
     path = STUDIES / f"{SENSITIVITY}.toml"
     data = tomllib.loads(path.read_text(encoding="utf-8"))
     data["design"]["n"] = THROUGHPUT_BASE_SAMPLES
     data["simulation"]["stop"] = 1.0 if quick else THROUGHPUT_STOP_S
+    data["simulation"]["method"] = "cosimulation"
     spec = parse_spec(data, path, dist)
     folder = out / "throughput"
     load_before = os.getloadavg()
@@ -213,8 +215,9 @@ def report_markdown(quick: bool, band_summary, band_facts, sensitivities: list, 
         o.append("**QUICK RUN** (`--quick`: shrunken studies to check the pipeline; not the shipped results).\n")
     o.append("## Parameter studies (Dask)\n")
     o.append("Run by `cargo xtask study` (`python -m spine_fmpy.study.shipped`): each sample is one run of the real "
-             "FMUs through the fmpy master (or the plant's static inverse where only the steady state is asked), "
-             "on a Dask LocalCluster. Specs: `harness/python/studies/`.\n")
+             "FMUs through the fmpy master, or through the Rust master where a spec says `method = \"spine-cosim\"` "
+             "(bit-identical rows, about three times faster), or the plant's static inverse where only the steady state "
+             "is asked, on a Dask LocalCluster. Specs: `harness/python/studies/`.\n")
     if band_summary is not None:
         o.append("### Table 3 band: the loads the paper's stated error allows\n")
         o.append(f"Every target Z offset by −0.2, 0 or +0.2 mm per level (3^5 postures per case), the paper's own bound on its "
