@@ -141,3 +141,17 @@ def test_spine_cosim_samples_equal_the_fmpy_masters_bit_for_bit(binary, tmp_path
     assert [r["method"] for r in fallback] == ["cosimulation"] * 2
     assert all("co-simulated instead of spine-cosim" in r["reason"] for r in fallback), fallback
     assert [[r[n] for n in names] for r in fallback] == [[r[n] for n in names] for r in fmpy]
+
+
+def test_a_spine_cosim_sample_whose_run_fails_is_a_row_with_its_reason(binary, tmp_path, monkeypatch):
+    """A sample whose `spine-cosim run` stops (here the plant's instability bound, fmi2Discard, at
+    1.18 s of case 1 with a learning rate 10⁶ times the default) is a `discard` row naming the
+    reason, and an Integer parameter reaches the run as an integer."""
+    monkeypatch.setenv("SPINE_COSIM", str(binary))
+    data = rust_spec_data("spine-cosim") | {"cases": [1]}
+    data["simulation"] = {"method": "spine-cosim", "stop": 1.5, "step": 1e-4}
+    data["parameters"] = {"controller.controller.eta": {"values": [1e6]},
+                          "plant.integrator.max_newton_iterations": {"values": [40]}}
+    rows = run_study(parse_spec(data, tmp_path / "unstable.toml"), tmp_path / "unstable.csv", serial=True).rows
+    assert [r["status"] for r in rows] == ["discard"], rows
+    assert "fmi2Discard" in rows[0]["reason"] and "unstable" in rows[0]["reason"], rows[0]["reason"]

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import csv
 import json
+import re
 import subprocess
 import tempfile
 import time
@@ -171,12 +172,20 @@ def reduce_results(outputs, results: Results, targets_mm: list[float]) -> dict:
     return {o.name: reduce_output(o, times, columns) for o in outputs}
 
 
+def value_text(value) -> str:
+    """A setting as `spine-cosim --set` reads it: a whole number without a fraction (an Integer
+    variable refuses `4.0`; a Real reads `4` as the same double), any other value as its shortest
+    round-trip repr."""
+    number = float(value)
+    return str(int(number)) if number.is_integer() else repr(number)
+
+
 def statics_arguments(task: SampleTask) -> list[str]:
     """The `spine-cosim statics` arguments of a sample: its case, JSON, and one `--set` per
     setting (the same overrides `spine-cosim run` takes)."""
     arguments = ["statics", "--case", str(task.case), "--json"]
     for instance, variable, value in task.settings:
-        arguments += ["--set", f"{instance}.{variable}={float(value)!r}"]
+        arguments += ["--set", f"{instance}.{variable}={value_text(value)}"]
     return arguments
 
 
@@ -216,7 +225,7 @@ def run_arguments(task: SampleTask, fmus: dict, out: Path) -> list[str]:
                  "--case", str(task.case), "--start", repr(e.start), "--stop", repr(e.stop), "--step", repr(e.step),
                  "--algorithm", e.algorithm, "--record-every", str(e.every())]
     for instance, variable, value in task.settings:
-        arguments += ["--set", f"{instance}.{variable}={float(value)!r}"]
+        arguments += ["--set", f"{instance}.{variable}={value_text(value)}"]
     return arguments + ["--out", str(out)]
 
 
@@ -230,14 +239,38 @@ def _rust_cosimulation(task: SampleTask, fmus: dict, binary: Path) -> dict:
             return _row("error", f"{binary}: {error}", "spine-cosim", None, task)
         if done.returncode != 0:
             lines = done.stderr.strip().splitlines() or [f"exit status {done.returncode}"]
-            status = "discard" if "Discard" in lines[-1] else "fmi-error"
-            return _row(status, lines[-1], "spine-cosim", None, task)
-        with out.open(newline="", encoding="utf-8") as f:
-            reader = csv.reader(f)
-            header = next(reader)
-            rows = [[float(x) for x in row] for row in reader]
-    results = Results(header[1:], ["Real"] * (len(header) - 1), rows)
-    return _row("ok", "", "spine-cosim", reduce_results(task.outputs, results, _targets(task)), task)
+            return _row(_failed_run_status(done.returncode, lines[-1]), lines[-1], "spine-cosim", None, task)
+        try:
+            with out.open(newline="", encoding="utf-8") as f:
+                reader = csv.reader(f)
+                header = next(reader)
+                rows = [[_csv_number(x) for x in row] for row in reader]
+            results = Results(header[1:], ["Real"] * (len(header) - 1), rows)
+            outputs = reduce_results(task.outputs, results, _targets(task))
+        except Exception as error:  # a sample's own failure is a row, not a lost sample
+            return _row("error", f"{out.name} of spine-cosim run: {type(error).__name__}: {error}", "spine-cosim", None, task)
+    return _row("ok", "", "spine-cosim", outputs, task)
+
+
+def _failed_run_status(returncode: int, line: str) -> str:
+    """The status of a `spine-cosim run` that exited with `returncode`, from its last stderr line:
+    a step an FMU discarded, an FMU error, or anything else (killed, refused arguments)."""
+    if returncode < 0:
+        return "error"
+    if re.search(r"\bfmi[23]Discard\b", line):
+        return "discard"
+    if re.search(r"\bfmi[23](Error|Fatal)\b", line):
+        return "fmi-error"
+    return "error"
+
+
+def _csv_number(text: str) -> float:
+    """A cell of `spine-cosim run`'s CSV: a number, or a Boolean output as 1/0."""
+    if text in ("True", "true"):
+        return 1.0
+    if text in ("False", "false"):
+        return 0.0
+    return float(text)
 
 
 def _statics(task: SampleTask, binary: Path) -> dict:
