@@ -597,6 +597,36 @@ impl Parser<'_> {
         }))
     }
 
+    /// A variable element's `variability` (default continuous), as FMI 2.0 and 3.0 both define it.
+    fn variability(&self, element: &Element) -> Result<Variability, FmiError> {
+        match element.attr("variability").unwrap_or("continuous") {
+            "constant" => Ok(Variability::Constant),
+            "fixed" => Ok(Variability::Fixed),
+            "tunable" => Ok(Variability::Tunable),
+            "discrete" => Ok(Variability::Discrete),
+            "continuous" => Ok(Variability::Continuous),
+            other => Err(self.invalid(
+                element,
+                "variability",
+                other,
+                "constant, fixed, tunable, discrete, continuous",
+            )),
+        }
+    }
+
+    /// A variable element's `initial`, if it has one, as FMI 2.0 and 3.0 both define it.
+    fn initial(&self, element: &Element) -> Result<Option<Initial>, FmiError> {
+        match element.attr("initial") {
+            None => Ok(None),
+            Some("exact") => Ok(Some(Initial::Exact)),
+            Some("approx") => Ok(Some(Initial::Approx)),
+            Some("calculated") => Ok(Some(Initial::Calculated)),
+            Some(other) => {
+                Err(self.invalid(element, "initial", other, "exact, approx, calculated"))
+            }
+        }
+    }
+
     fn boolean(&self, element: &Element, attribute: &str) -> Result<bool, FmiError> {
         match element.attr(attribute) {
             None => Ok(false),
@@ -892,30 +922,8 @@ impl Parser<'_> {
                 ));
             }
         };
-        let variability = match element.attr("variability").unwrap_or("continuous") {
-            "constant" => Variability::Constant,
-            "fixed" => Variability::Fixed,
-            "tunable" => Variability::Tunable,
-            "discrete" => Variability::Discrete,
-            "continuous" => Variability::Continuous,
-            other => {
-                return Err(self.invalid(
-                    element,
-                    "variability",
-                    other,
-                    "constant, fixed, tunable, discrete, continuous",
-                ));
-            }
-        };
-        let initial = match element.attr("initial") {
-            None => None,
-            Some("exact") => Some(Initial::Exact),
-            Some("approx") => Some(Initial::Approx),
-            Some("calculated") => Some(Initial::Calculated),
-            Some(other) => {
-                return Err(self.invalid(element, "initial", other, "exact, approx, calculated"));
-            }
-        };
+        let variability = self.variability(element)?;
+        let initial = self.initial(element)?;
         let (type_element, kind) = self.type_element(element)?;
         let declared_type = type_element.attr("declaredType").map(str::to_string);
         let declared = match &declared_type {

@@ -10,8 +10,8 @@ use std::collections::HashMap;
 
 use super::super::FmiError;
 use super::{
-    Causality, CoSimulation, Element, Initial, ModelStructure, Parser, ScalarVariable, SimpleType,
-    TypeTable, Unknown, Value, Variability, VariableType,
+    Causality, CoSimulation, Element, ModelStructure, Parser, ScalarVariable, SimpleType,
+    TypeTable, Unknown, Value, VariableType,
 };
 use crate::fmi::loading::{PLAIN_FILE_NAME, is_plain_file_name};
 
@@ -117,30 +117,8 @@ impl Parser<'_> {
                 ));
             }
         };
-        let variability = match element.attr("variability").unwrap_or("continuous") {
-            "constant" => Variability::Constant,
-            "fixed" => Variability::Fixed,
-            "tunable" => Variability::Tunable,
-            "discrete" => Variability::Discrete,
-            "continuous" => Variability::Continuous,
-            other => {
-                return Err(self.invalid(
-                    element,
-                    "variability",
-                    other,
-                    "constant, fixed, tunable, discrete, continuous",
-                ));
-            }
-        };
-        let initial = match element.attr("initial") {
-            None => None,
-            Some("exact") => Some(Initial::Exact),
-            Some("approx") => Some(Initial::Approx),
-            Some("calculated") => Some(Initial::Calculated),
-            Some(other) => {
-                return Err(self.invalid(element, "initial", other, "exact, approx, calculated"));
-            }
-        };
+        let variability = self.variability(element)?;
+        let initial = self.initial(element)?;
         let declared_kind = variable_type(&element.name).expect("kept only for variables");
         let kind = if element.child("Dimension").is_some() {
             VariableType::Unsupported("array")
