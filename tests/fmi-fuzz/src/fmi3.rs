@@ -12,6 +12,8 @@ use anyhow::{Context, Result};
 use fmi_export::fmi3::abi::*;
 use fmi_export::fmi3::lifecycle::Call3;
 use fmi_export::lifecycle::Lifecycle;
+use fmi_testkit::fmi3::record;
+use fmi_testkit::log::Log;
 use fmi_testkit::{FmuState, Message};
 use std::ffi::{CStr, CString, c_char};
 use std::path::Path;
@@ -120,37 +122,6 @@ impl Api3 {
 /// a value other than 0 or 1 is not a Rust `bool`).
 fn byte(b: &mut u8) -> *mut bool {
     (b as *mut u8).cast()
-}
-
-/// The messages of one instance; its address is the instance's `instanceEnvironment`.
-type Log = Mutex<Vec<Message>>;
-
-unsafe extern "C" fn record(
-    env: Env,
-    status: Status,
-    category: *const c_char,
-    message: *const c_char,
-) {
-    let text = |p: *const c_char| {
-        if p.is_null() {
-            String::new()
-        } else {
-            // SAFETY: the FMU passes NUL-terminated strings.
-            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
-        }
-    };
-    if env.is_null() {
-        return;
-    }
-    // SAFETY: the environment is the address of a `Log` that outlives the instance.
-    let log = unsafe { &*(env as *const Log) };
-    if let Ok(mut v) = log.lock() {
-        v.push(Message {
-            status,
-            category: text(category),
-            text: text(message),
-        });
-    }
 }
 
 /// An FMI 3.0 FMU: its functions and instantiation token.

@@ -152,8 +152,13 @@ impl Fmu3 {
     }
 }
 
-/// The recording `logMessage`: the instance environment is the instance's [`Log`].
-unsafe extern "C" fn record(
+/// The recording `logMessage` of FMI 3.0: the instance environment is the address of the instance's
+/// [`crate::log::Log`] (or NULL: nothing is recorded).
+///
+/// # Safety
+/// Called by the FMU: `env` is NULL or the address of a live `Log`; `category` and `message` are
+/// NULL or NUL-terminated.
+pub unsafe extern "C" fn record(
     env: fmi3InstanceEnvironment,
     status: fmi3Status,
     category: fmi3String,
