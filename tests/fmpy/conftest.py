@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -38,6 +40,25 @@ def missing(reason: str):
     if required():
         pytest.fail(f"{reason} ({REQUIRE_ALL}=1: a failure, not a skip)", pytrace=False)
     pytest.skip(reason)
+
+
+MIN_FREE_TEMP_BYTES = 256 * 1024 * 1024
+"""Free space the suite needs in the temporary directory: the importers unpack every FMU there (a
+few MB each, hundreds of times), and libcosim segfaults, taking the whole session with it, when an
+unpacked file cannot be written."""
+
+
+def pytest_sessionstart(session):
+    """Stop at once, saying why, when the temporary directory is too full for the importers."""
+    temp = tempfile.gettempdir()
+    free = shutil.disk_usage(temp).free
+    if free < MIN_FREE_TEMP_BYTES:
+        pytest.exit(
+            f"only {free // 2**20} MiB free in the temporary directory {temp}; the importers unpack "
+            f"the FMUs there and need at least {MIN_FREE_TEMP_BYTES // 2**20} MiB (set TMPDIR "
+            "to a folder with room)",
+            returncode=1,
+        )
 
 
 def load_manifest() -> dict | None:
