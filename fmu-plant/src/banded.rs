@@ -4,6 +4,10 @@
 //! unpivoted LDLᵀ factorisation is not safe; pivoting keeps the factorisation backward stable at a
 //! cost of O(n · kl · (kl + ku)). Storage is column-major with `kl` extra rows for the fill-in.
 
+/// The half-bandwidth the factorisation and the solve are specialised for (that of every tangent
+/// of the column: 3 dofs per node, 2-node elements).
+const FIXED_HALF_BANDWIDTH: usize = 5;
+
 /// Band matrix with `kl` sub- and `ku` super-diagonals, factorisable in place.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BandMatrix {
@@ -107,60 +111,86 @@ impl BandMatrix {
     /// LU factorisation with partial pivoting, in place. Returns false if a zero pivot was met
     /// (the matrix is singular to working precision); the factors are then unusable.
     pub fn factor(&mut self) -> bool {
+        // The plant's tangents all have the half-bandwidth 5: one copy of the elimination with
+        // the bandwidths as constants (fixed-length inner loops), one for any other shape.
+        let ok = if (self.kl, self.ku) == (FIXED_HALF_BANDWIDTH, FIXED_HALF_BANDWIDTH) {
+            self.factor_with(FIXED_HALF_BANDWIDTH, FIXED_HALF_BANDWIDTH)
+        } else {
+            self.factor_with(self.kl, self.ku)
+        };
+        self.factored = ok;
+        ok
+    }
+
+    /// The elimination of [`BandMatrix::factor`] for bandwidths `kl`, `ku` (those of `self`).
+    /// Column j of the storage holds rows j - kl - ku ..= j + kl at offsets 0 ..= 2 kl + ku.
+    #[inline(always)]
+    fn factor_with(&mut self, kl: usize, ku: usize) -> bool {
         let n = self.n;
-        let kl = self.kl;
-        let kv = self.ku + self.kl;
+        let kv = ku + kl;
+        let ld = kv + kl + 1;
+        debug_assert_eq!(ld, self.ld);
+        let data = &mut self.data[..n * ld];
+        let pivots = &mut self.pivots[..n];
         // Zero the fill-in rows (above the ku super-diagonals).
-        for j in 0..n {
-            for r in 0..kl {
-                self.data[j * self.ld + r] = 0.0;
-            }
+        for col in data.chunks_exact_mut(ld) {
+            col[..kl].fill(0.0);
         }
         let mut ju = 0usize;
         let mut ok = true;
         for j in 0..n {
             let km = kl.min(n - 1 - j);
-            // Pivot search in column j, rows j..=j+km.
+            // Column j and the columns to its right.
+            let (left, right) = data.split_at_mut((j + 1) * ld);
+            let colj = &mut left[j * ld..];
+            // Pivot search in column j, rows j..=j+km (offsets kv..=kv+km).
             let mut p = 0;
-            let mut best = self.data[self.idx(j, j)].abs();
-            for i in 1..=km {
-                let v = self.data[self.idx(j + i, j)].abs();
+            let mut best = colj[kv].abs();
+            for (i, x) in colj[kv + 1..=kv + km].iter().enumerate() {
+                let v = x.abs();
                 if v > best {
                     best = v;
-                    p = i;
+                    p = i + 1;
                 }
             }
-            self.pivots[j] = j + p;
+            pivots[j] = j + p;
             if best == 0.0 || !best.is_finite() {
                 ok = false;
                 continue;
             }
-            ju = ju.max((j + kv - kl + p).min(n - 1));
+            ju = ju.max((j + ku + p).min(n - 1));
+            // Row j is at offset kv + j - c of column c, row j + p at kv + j + p - c.
             if p != 0 {
-                for c in j..=ju {
-                    let a = self.idx(j, c);
-                    let b = self.idx(j + p, c);
-                    self.data.swap(a, b);
+                colj.swap(kv, kv + p);
+                for (c, col) in right.chunks_exact_mut(ld).take(ju - j).enumerate() {
+                    let o = kv - 1 - c;
+                    col.swap(o, o + p);
                 }
             }
-            let piv = self.data[self.idx(j, j)];
-            let inv = 1.0 / piv;
-            for i in 1..=km {
-                let k = self.idx(j + i, j);
-                self.data[k] *= inv;
+            let inv = 1.0 / colj[kv];
+            let l = &mut colj[kv + 1..=kv + km];
+            for x in l.iter_mut() {
+                *x *= inv;
             }
-            for c in (j + 1)..=ju {
-                let ujc = self.data[self.idx(j, c)];
+            let l = &*l;
+            for (c, col) in right.chunks_exact_mut(ld).take(ju - j).enumerate() {
+                // Column j + 1 + c: row j at offset o, rows j + 1 ..= j + km after it.
+                let o = kv - 1 - c;
+                let ujc = col[o];
                 if ujc != 0.0 {
-                    for i in 1..=km {
-                        let l = self.data[self.idx(j + i, j)];
-                        let k = self.idx(j + i, c);
-                        self.data[k] -= l * ujc;
+                    if km == kl {
+                        let dst: &mut [f64] = &mut col[o + 1..o + 1 + kl];
+                        for (x, li) in dst.iter_mut().zip(&l[..kl]) {
+                            *x -= li * ujc;
+                        }
+                    } else {
+                        for (x, li) in col[o + 1..=o + km].iter_mut().zip(l) {
+                            *x -= li * ujc;
+                        }
                     }
                 }
             }
         }
-        self.factored = ok;
         ok
     }
 
@@ -172,33 +202,56 @@ impl BandMatrix {
     /// Solves A x = b in place (b becomes x) with the held factorisation.
     pub fn solve(&self, b: &mut [f64]) {
         debug_assert!(self.factored);
+        if (self.kl, self.ku) == (FIXED_HALF_BANDWIDTH, FIXED_HALF_BANDWIDTH) {
+            self.solve_with(b, FIXED_HALF_BANDWIDTH, FIXED_HALF_BANDWIDTH);
+        } else {
+            self.solve_with(b, self.kl, self.ku);
+        }
+    }
+
+    /// The substitutions of [`BandMatrix::solve`] for bandwidths `kl`, `ku` (those of `self`).
+    #[inline(always)]
+    fn solve_with(&self, b: &mut [f64], kl: usize, ku: usize) {
         let n = self.n;
-        let kl = self.kl;
-        let kv = self.ku + self.kl;
-        let ld = self.ld;
-        for j in 0..n {
-            let p = self.pivots[j];
+        let kv = ku + kl;
+        let ld = kv + kl + 1;
+        debug_assert_eq!(ld, self.ld);
+        let data = &self.data[..n * ld];
+        let b = &mut b[..n];
+        // L: the row interchanges and the multipliers below the diagonal (offsets kv + 1 ..).
+        for (j, (col, &p)) in data.chunks_exact(ld).zip(&self.pivots[..n]).enumerate() {
             if p != j {
                 b.swap(j, p);
             }
             let km = kl.min(n - 1 - j);
-            let bj = b[j];
+            let (head, tail) = b.split_at_mut(j + 1);
+            let bj = head[j];
             if bj != 0.0 && km > 0 {
-                let col = &self.data[j * ld + kv + 1..j * ld + kv + 1 + km];
-                for (bi, l) in b[j + 1..=j + km].iter_mut().zip(col) {
-                    *bi -= l * bj;
+                if km == kl {
+                    for (bi, l) in tail[..kl].iter_mut().zip(&col[kv + 1..kv + 1 + kl]) {
+                        *bi -= l * bj;
+                    }
+                } else {
+                    for (bi, l) in tail[..km].iter_mut().zip(&col[kv + 1..kv + 1 + km]) {
+                        *bi -= l * bj;
+                    }
                 }
             }
         }
-        for j in (0..n).rev() {
-            let col = &self.data[j * ld..j * ld + kv + 1];
-            b[j] /= col[kv];
-            let bj = b[j];
-            let i0 = j.saturating_sub(kv);
+        // U: the diagonal at offset kv, rows j - kv .. j above it.
+        for (j, col) in data.chunks_exact(ld).enumerate().rev() {
+            let (head, tail) = b.split_at_mut(j);
+            tail[0] /= col[kv];
+            let bj = tail[0];
             if bj != 0.0 {
-                let uc = &col[kv + i0 - j..kv];
-                for (bi, u) in b[i0..j].iter_mut().zip(uc) {
-                    *bi -= u * bj;
+                if j >= kv {
+                    for (bi, u) in head[j - kv..].iter_mut().zip(&col[..kv]) {
+                        *bi -= u * bj;
+                    }
+                } else {
+                    for (bi, u) in head.iter_mut().zip(&col[kv - j..kv]) {
+                        *bi -= u * bj;
+                    }
                 }
             }
         }

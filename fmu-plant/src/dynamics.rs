@@ -241,6 +241,51 @@ enum StepFailure {
     Unstable { level: usize, deflection: f64 },
 }
 
+/// The start of a step: u_n, v_n, a_n.
+struct NewmarkFrom<'a> {
+    un: &'a [f64],
+    vn: &'a [f64],
+    an: &'a [f64],
+}
+
+/// What the kinematics of an iterate write: a, v and the α-point values uα, vα.
+struct NewmarkInto<'a> {
+    a: &'a mut [f64],
+    v: &'a mut [f64],
+    ua: &'a mut [f64],
+    va: &'a mut [f64],
+}
+
+/// Newmark kinematics of the iterate `u` from the step's start (distinct slices of one length,
+/// so the loop runs without bounds checks or aliasing checks).
+#[inline]
+fn newmark_kinematics(
+    from: NewmarkFrom<'_>,
+    u: &[f64],
+    into: NewmarkInto<'_>,
+    h: f64,
+    af: f64,
+    g: f64,
+    b: f64,
+) {
+    let bh2 = b * h * h;
+    let (ca, cg, cf) = (0.5 / b - 1.0, 1.0 - g, 1.0 - af);
+    let n = u.len();
+    let (un, vn, an) = (&from.un[..n], &from.vn[..n], &from.an[..n]);
+    let (a, v, ua, va) = (
+        &mut into.a[..n],
+        &mut into.v[..n],
+        &mut into.ua[..n],
+        &mut into.va[..n],
+    );
+    for i in 0..n {
+        a[i] = (u[i] - un[i] - h * vn[i]) / bh2 - ca * an[i];
+        v[i] = vn[i] + h * (cg * an[i] + g * a[i]);
+        ua[i] = cf * u[i] + af * un[i];
+        va[i] = cf * v[i] + af * vn[i];
+    }
+}
+
 fn inf_norm(x: &[f64]) -> f64 {
     x.iter().fold(0.0f64, |m, v| m.max(v.abs()))
 }
@@ -696,13 +741,24 @@ impl Plant {
     /// Newmark kinematics of the iterate ws.u: a, v and the α-point values ua, va.
     #[inline]
     fn kinematics(ws: &mut Workspace, h: f64, af: f64, g: f64, b: f64) {
-        let bh2 = b * h * h;
-        for i in 0..ws.u.len() {
-            ws.a[i] = (ws.u[i] - ws.un[i] - h * ws.vn[i]) / bh2 - (0.5 / b - 1.0) * ws.an[i];
-            ws.v[i] = ws.vn[i] + h * ((1.0 - g) * ws.an[i] + g * ws.a[i]);
-            ws.ua[i] = (1.0 - af) * ws.u[i] + af * ws.un[i];
-            ws.va[i] = (1.0 - af) * ws.v[i] + af * ws.vn[i];
-        }
+        newmark_kinematics(
+            NewmarkFrom {
+                un: &ws.un,
+                vn: &ws.vn,
+                an: &ws.an,
+            },
+            &ws.u,
+            NewmarkInto {
+                a: &mut ws.a,
+                v: &mut ws.v,
+                ua: &mut ws.ua,
+                va: &mut ws.va,
+            },
+            h,
+            af,
+            g,
+            b,
+        );
     }
 
     /// Dynamic residual R = f_net(uα, vα) - C0 vα - M aα into ws.r; with `tangent`, also the
@@ -755,17 +811,20 @@ impl Plant {
         } else {
             self.assemble::<BandMatrix>(&ws.ua, Some(&ws.va), act, t_alpha, extra, &mut ws.r, None);
         }
+        let (mass, va, cv) = (&self.mass[..n], &ws.va[..n], &mut ws.cv[..n]);
         if self.damping_is_diagonal {
             let a = self.params.rayleigh_alpha_per_s;
             for i in 0..n {
-                ws.cv[i] = a * self.mass[i] * ws.va[i];
+                cv[i] = a * mass[i] * va[i];
             }
         } else {
-            self.damping0.mul_vec(&ws.va, &mut ws.cv);
+            self.damping0.mul_vec(va, cv);
         }
+        let cm = 1.0 - am;
+        let (a, an, r) = (&ws.a[..n], &ws.an[..n], &mut ws.r[..n]);
         for i in 0..n {
-            let a_alpha = (1.0 - am) * ws.a[i] + am * ws.an[i];
-            ws.r[i] -= ws.cv[i] + self.mass[i] * a_alpha;
+            let a_alpha = cm * a[i] + am * an[i];
+            r[i] -= cv[i] + mass[i] * a_alpha;
         }
     }
 
