@@ -65,6 +65,33 @@ impl BandMatrix {
         self.data[k] += v;
     }
 
+    /// Adds `scale · k[i][j]` to entry (first + i - lo, first + j - lo) for i, j in `lo..6`:
+    /// a 6×6 element block (two nodes of 3 dofs) with its first `lo` rows and columns dropped.
+    /// Panics if the block does not fit the matrix (or, in debug builds, the band).
+    #[inline]
+    pub fn add_block6(&mut self, first: usize, lo: usize, k: &[[f64; 6]; 6], scale: f64) {
+        let m = 6 - lo;
+        assert!(first + m <= self.n, "block at {first} outside the matrix");
+        if (self.kl, self.ku) != (FIXED_HALF_BANDWIDTH, FIXED_HALF_BANDWIDTH) {
+            for i in lo..6 {
+                for j in lo..6 {
+                    self.add(first + i - lo, first + j - lo, scale * k[i][j]);
+                }
+            }
+            return;
+        }
+        // Column c = first + j - lo holds rows first .. first + m at offsets kv + (i - j).
+        let kv = FIXED_HALF_BANDWIDTH + FIXED_HALF_BANDWIDTH;
+        let ld = self.ld;
+        for j in lo..6 {
+            let c = first + j - lo;
+            let col = &mut self.data[c * ld + kv + lo - j..c * ld + kv + 6 - j];
+            for (x, row) in col.iter_mut().zip(&k[lo..]) {
+                *x += scale * row[j];
+            }
+        }
+    }
+
     /// Entry (i, j) (0 outside the band); meaningful before factorisation.
     pub fn get(&self, i: usize, j: usize) -> f64 {
         if self.in_band(i, j) {

@@ -199,8 +199,12 @@ impl Workspace {
 
     /// Whether the held matrix was built at `key` (bitwise).
     fn matches(&self, key: &NewtonMatrixKey) -> bool {
+        // Branch-free over the whole (short) vectors.
         let same = |a: &[f64], b: &[f64]| {
-            a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+            a.len() == b.len()
+                && a.iter()
+                    .zip(b)
+                    .fold(true, |ok, (x, y)| ok & (x.to_bits() == y.to_bits()))
         };
         self.key_valid
             && self.key_h.to_bits() == key.step_s.to_bits()
@@ -222,7 +226,11 @@ impl Workspace {
 
     /// Whether the key is the current iterate (ua, va) with `act` and `h` (bitwise).
     fn key_is_current(&self, act: &[f64; N_MUSCLES], h: f64) -> bool {
-        let same = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
+        let same = |a: &[f64], b: &[f64]| {
+            a.iter()
+                .zip(b)
+                .fold(true, |ok, (x, y)| ok & (x.to_bits() == y.to_bits()))
+        };
         self.key_h.to_bits() == h.to_bits()
             && same(&self.key_act, act)
             && same(&self.key_u, &self.ua)
@@ -286,8 +294,20 @@ fn newmark_kinematics(
     }
 }
 
+/// max |x_i| (NaN entries are skipped, as `f64::max` skips them; 0 for an empty slice).
 fn inf_norm(x: &[f64]) -> f64 {
-    x.iter().fold(0.0f64, |m, v| m.max(v.abs()))
+    // |x_i| >= +0 and m >= +0, so "the larger, or m" is `m.max(|x_i|)` bit for bit, NaN
+    // included, in one comparison.
+    x.iter().fold(0.0f64, |m, v| {
+        let a = v.abs();
+        if a > m { a } else { m }
+    })
+}
+
+/// Whether every entry is finite.
+fn all_finite(x: &[f64]) -> bool {
+    // No early exit: the whole (short) slice in one branch-free pass.
+    x.iter().fold(true, |ok, v| ok & v.is_finite())
 }
 
 impl Plant {
@@ -319,7 +339,8 @@ impl Plant {
                     &format!("n_dofs = {n} for this plant"),
                 ));
             }
-            if let Some(x) = v.iter().find(|x| !x.is_finite()) {
+            if !all_finite(v) {
+                let x = v.iter().find(|x| !x.is_finite()).unwrap_or(&f64::NAN);
                 return Err(PlantError::invalid_input(name, x, "finite entries"));
             }
         }
@@ -493,6 +514,13 @@ impl Plant {
         let t_end = t0_s + h_s;
         let mut t = t0_s;
         let mut dt = dt_nom;
+        let ref_force: f64 = p.loads_n.iter().map(|x| x.abs()).sum::<f64>()
+            + extra.force_n.iter().map(|x| x.abs()).sum::<f64>()
+            + extra.moment_nmm.iter().map(|x| x.abs()).sum::<f64>()
+            + p.f_max_n
+                * (1.5 * act.iter().sum::<f64>() + if p.passive_force { 10.0 } else { 0.0 });
+        // Converged at the requested tolerance, with the loads' and muscle forces' round-off.
+        let tol = p.newton_tolerance_n + 1e-13 * ref_force;
         loop {
             let remaining = t_end - t;
             if remaining <= 1e-12 * dt_nom {
@@ -512,7 +540,7 @@ impl Plant {
                     substep_s: dt_try,
                 });
             }
-            match self.substep(ws, act, extra, t, dt_try, report) {
+            match self.substep(ws, act, extra, t, dt_try, tol, report) {
                 Ok(()) => {
                     t += dt_try;
                     report.substeps += 1;
@@ -577,7 +605,7 @@ impl Plant {
     }
 
     /// One generalised-α step of size `h` from (ws.un, ws.vn, ws.an) at time `t` into
-    /// (ws.u, ws.v, ws.a).
+    /// (ws.u, ws.v, ws.a), converged at the residual tolerance `tol` (N).
     fn substep(
         &self,
         ws: &mut Workspace,
@@ -585,6 +613,7 @@ impl Plant {
         extra: &ExtraLoads,
         t: f64,
         h: f64,
+        tol: f64,
         report: &mut StepReport,
     ) -> Result<(), StepFailure> {
         let GeneralisedAlpha {
@@ -598,20 +627,14 @@ impl Plant {
         let t_alpha = t + (1.0 - af) * h;
         let bh2 = b * h * h;
         // Predictor: same acceleration.
+        let hh = 0.5 * h * h;
+        let (u, un, vn, an) = (&mut ws.u[..n], &ws.un[..n], &ws.vn[..n], &ws.an[..n]);
         for i in 0..n {
-            ws.u[i] = ws.un[i] + h * ws.vn[i] + 0.5 * h * h * ws.an[i];
+            u[i] = un[i] + h * vn[i] + hh * an[i];
         }
-        let ref_force: f64 = p.loads_n.iter().map(|x| x.abs()).sum::<f64>()
-            + extra.force_n.iter().map(|x| x.abs()).sum::<f64>()
-            + extra.moment_nmm.iter().map(|x| x.abs()).sum::<f64>()
-            + p.f_max_n
-                * (1.5 * act.iter().sum::<f64>() + if p.passive_force { 10.0 } else { 0.0 });
-        // Converged at the requested tolerance, with the loads' and muscle forces' round-off.
-        let tol = p.newton_tolerance_n + 1e-13 * ref_force;
         // Coarse bound of the residual's round-off: the inertia term m a, formed from
         // (u - u_n - h v_n)/βh², with the largest lumped mass and (1 mm + |u|), at 1e-14 relative.
-        let max_mass = self.mass.iter().fold(0.0f64, |m, &x| m.max(x));
-        let inertia_round_off = 1e-14 * max_mass / bh2;
+        let inertia_round_off = 1e-14 * self.max_mass / bh2;
         let mut prev_norm = f64::INFINITY;
         let mut last_solve_fresh = false;
         let mut stale_iters = 0usize;
@@ -668,8 +691,8 @@ impl Plant {
             prev_norm = norm;
             ws.jac.solve(&mut ws.r);
             report.newton_iterations += 1;
-            for i in 0..n {
-                ws.u[i] += ws.r[i];
+            for (u, du) in ws.u[..n].iter_mut().zip(&ws.r[..n]) {
+                *u += du;
             }
             // Increment criterion: a correction below `newton_increment_tolerance_mm` from a
             // residual already near the tolerance ends the iteration without another assembly.
@@ -843,7 +866,7 @@ impl Plant {
                 deflection: worst.1,
             });
         }
-        if ws.u.iter().chain(&ws.v).any(|x| !x.is_finite()) {
+        if !(all_finite(&ws.u) && all_finite(&ws.v)) {
             return Err(StepFailure::Newton { residual: f64::NAN });
         }
         Ok(())

@@ -6,7 +6,7 @@ use std::sync::Mutex;
 use nalgebra::DMatrix;
 
 use crate::banded::BandMatrix;
-use crate::beam::{BeamElement, Section};
+use crate::beam::{BeamElement, ElementTangent, Section};
 use crate::dynamics::{ExtraLoads, GeneralisedAlpha, Workspace};
 use crate::error::PlantError;
 use crate::mesh::Mesh;
@@ -33,10 +33,14 @@ pub struct Plant {
     pub(crate) muscles: [Muscle; N_MUSCLES],
     /// Dof index of u_x of each muscle's insertion node (u_z is the next one).
     pub(crate) muscle_dof: [usize; N_MUSCLES],
+    /// Reference (X, Z) of each muscle's insertion node (mm).
+    pub(crate) muscle_node_mm: [[f64; 2]; N_MUSCLES],
     /// Dof index of u_x of each vertebra node, level 0 = L1.
     pub(crate) vertebra_dof: [usize; N_LEVELS],
     /// Lumped (diagonal) mass, one entry per free dof (t, t·mm² on rotations).
     pub(crate) mass: Vec<f64>,
+    /// The largest entry of `mass` (t or t·mm²).
+    pub(crate) max_mass: f64,
     /// Linear stiffness in the reference shape (banded), K0.
     pub(crate) stiffness0: BandMatrix,
     /// Rayleigh damping C0 = α M + β K0 (banded).
@@ -56,8 +60,10 @@ impl Clone for Plant {
             elements: self.elements.clone(),
             muscles: self.muscles,
             muscle_dof: self.muscle_dof,
+            muscle_node_mm: self.muscle_node_mm,
             vertebra_dof: self.vertebra_dof,
             mass: self.mass.clone(),
+            max_mass: self.max_mass,
             stiffness0: self.stiffness0.clone(),
             damping0: self.damping0.clone(),
             damping_is_diagonal: self.damping_is_diagonal,
@@ -70,12 +76,28 @@ impl Clone for Plant {
 /// Where assembly writes a tangent: a band matrix or a dense matrix.
 pub(crate) trait TangentSink {
     fn add_entry(&mut self, i: usize, j: usize, v: f64);
+
+    /// Adds `scale · k[i][j]` to entry (first + i - lo, first + j - lo) for i, j in `lo..6`:
+    /// one element's tangent, its local dofs lo..6 at global dofs first, first + 1, ...
+    #[inline]
+    fn add_element_block(&mut self, first: usize, lo: usize, k: &ElementTangent, scale: f64) {
+        for i in lo..6 {
+            for j in lo..6 {
+                self.add_entry(first + i - lo, first + j - lo, scale * k[i][j]);
+            }
+        }
+    }
 }
 
 impl TangentSink for BandMatrix {
     #[inline]
     fn add_entry(&mut self, i: usize, j: usize, v: f64) {
         self.add(i, j, v);
+    }
+
+    #[inline]
+    fn add_element_block(&mut self, first: usize, lo: usize, k: &ElementTangent, scale: f64) {
+        self.add_block6(first, lo, k, scale);
     }
 }
 
@@ -112,12 +134,14 @@ impl Plant {
         let d = params.origin_distance_mm;
         let mut muscles = [Muscle::new([0.0, -d], [1.0, 0.0], 0.0, false); N_MUSCLES];
         let mut muscle_dof = [0usize; N_MUSCLES];
+        let mut muscle_node_mm = [[0.0; 2]; N_MUSCLES];
         for m in 0..N_MUSCLES {
             let level = muscle_level(m);
             let origin = [0.0, if muscle_side(m) == 0 { -d } else { d }];
             let node = mesh.nodes[mesh.vertebra_node(level)];
             muscles[m] = Muscle::new(origin, node, params.f_max_n, params.passive_force);
             muscle_dof[m] = vertebra_dof[level];
+            muscle_node_mm[m] = node;
             if muscles[m].rest_length_mm < 1e-6 {
                 return Err(PlantError::invalid_parameter(
                     "origin_distance_mm",
@@ -152,6 +176,7 @@ impl Plant {
             mass[b + 1] += m;
             mass[b + 2] += m * r2;
         }
+        let max_mass = mass.iter().fold(0.0f64, |m, &x| m.max(x));
         let damping_is_diagonal = params.rayleigh_beta_s == 0.0;
         let mut plant = Plant {
             integrator: GeneralisedAlpha::new(params.rho_infinity),
@@ -161,8 +186,10 @@ impl Plant {
             elements,
             muscles,
             muscle_dof,
+            muscle_node_mm,
             vertebra_dof,
             mass,
+            max_mass,
             stiffness0: BandMatrix::new(n, HALF_BANDWIDTH, HALF_BANDWIDTH),
             damping0: BandMatrix::new(n, HALF_BANDWIDTH, HALF_BANDWIDTH),
             damping_is_diagonal,
@@ -269,28 +296,30 @@ impl Plant {
         f_int: &mut [f64],
         mut tangent: Option<(&mut S, f64)>,
     ) {
+        let n = self.n_dofs();
+        let f_int = &mut f_int[..n];
         f_int.iter_mut().for_each(|x| *x = 0.0);
         for (e, el) in self.elements.iter().enumerate() {
             let d = self.element_dofs(e, u);
             // Local dof i of the element is global dof 3e - 3 + i (S1's three are dropped).
             let lo = if e == 0 { 3 } else { 0 };
             let base = 3 * e;
-            match tangent.as_mut() {
+            let f = match tangent.as_mut() {
                 Some((sink, scale)) => {
                     let (f, k) = el.force_and_tangent(&d);
-                    for i in lo..6 {
-                        f_int[base + i - 3] += f[i];
-                        for j in lo..6 {
-                            sink.add_entry(base + i - 3, base + j - 3, *scale * k[i][j]);
-                        }
-                    }
+                    sink.add_element_block(base + lo - 3, lo, &k, *scale);
+                    f
                 }
-                None => {
-                    let f = el.force(&d);
-                    let dst = &mut f_int[base + lo - 3..base + 3];
-                    for (x, fi) in dst.iter_mut().zip(&f[lo..]) {
-                        *x += fi;
-                    }
+                None => el.force(&d),
+            };
+            if e == 0 {
+                for (x, fi) in f_int[..3].iter_mut().zip(&f[3..]) {
+                    *x += fi;
+                }
+            } else {
+                let dst: &mut [f64; 6] = (&mut f_int[base - 3..base + 3]).try_into().unwrap();
+                for (x, fi) in dst.iter_mut().zip(&f) {
+                    *x += fi;
                 }
             }
         }
@@ -326,8 +355,7 @@ impl Plant {
         }
         for (m, muscle) in self.muscles.iter().enumerate() {
             let b = self.muscle_dof[m];
-            let level = muscle_level(m);
-            let x0 = self.reference_position_mm(level);
+            let x0 = self.muscle_node_mm[m];
             let x = [x0[0] + u[b], x0[1] + u[b + 1]];
             let vel = match v {
                 Some(v) => [v[b], v[b + 1]],
