@@ -72,15 +72,22 @@ impl FmiController for NeuroFuzzyController {
         specs
     }
 
-    fn diagnostic_values(&self, m: &Measurement, out: &mut [f64]) -> Result<(), ControllerError> {
-        let diagnostics = self.diagnostics(m)?;
-        let values = diagnostics
-            .iter()
-            .flat_map(|d| [d.r_e_mm, d.error_integral_mm_s, d.cost]);
-        for (o, v) in out.iter_mut().zip(values) {
-            *o = v;
-        }
-        Ok(())
+    fn outputs(
+        &self,
+        m: &Measurement,
+        activations: &mut [f64; 10],
+        diagnostics: &mut [f64],
+    ) -> Result<(), ControllerError> {
+        self.with_diagnostics(m, |muscles| {
+            for ((a, d), out) in activations
+                .iter_mut()
+                .zip(muscles)
+                .zip(diagnostics.chunks_exact_mut(3))
+            {
+                *a = d.activation;
+                out.copy_from_slice(&[d.r_e_mm, d.error_integral_mm_s, d.cost]);
+            }
+        })
     }
 }
 
@@ -140,11 +147,17 @@ impl FmiController for PidController {
         specs
     }
 
-    fn diagnostic_values(&self, m: &Measurement, out: &mut [f64]) -> Result<(), ControllerError> {
+    fn outputs(
+        &self,
+        m: &Measurement,
+        activations: &mut [f64; 10],
+        diagnostics: &mut [f64],
+    ) -> Result<(), ControllerError> {
         let u = self.commands(m)?;
-        let integral = self.state().error_integral_mm_s;
-        for (o, v) in out.iter_mut().zip((0..5).flat_map(|l| [u[l], integral[l]])) {
-            *o = v;
+        *activations = PidController::activations_of(&u);
+        let integral = &self.state().error_integral_mm_s;
+        for ((out, u), integral) in diagnostics.chunks_exact_mut(2).zip(&u).zip(integral) {
+            out.copy_from_slice(&[*u, *integral]);
         }
         Ok(())
     }
@@ -153,6 +166,7 @@ impl FmiController for PidController {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::controller::Controller;
 
     #[test]
     fn defaults_are_valid() {
@@ -164,12 +178,16 @@ mod tests {
     fn diagnostics_match_their_specs_in_length() {
         let m = Measurement::at_rest(crate::names::TABLE2_TARGET_Z_MM);
         let nf = NeuroFuzzyController::from_params(NeuroFuzzyParams::default()).unwrap();
+        let mut activations = [f64::NAN; 10];
         let mut values = vec![f64::NAN; NeuroFuzzyController::diagnostic_specs().len()];
-        nf.diagnostic_values(&m, &mut values).unwrap();
+        nf.outputs(&m, &mut activations, &mut values).unwrap();
         assert!(values.iter().all(|v| v.is_finite()), "{values:?}");
+        assert_eq!(activations, nf.activations(&m).unwrap());
         let pid = PidController::from_params(PidParams::default()).unwrap();
+        let mut activations = [f64::NAN; 10];
         let mut values = vec![f64::NAN; PidController::diagnostic_specs().len()];
-        pid.diagnostic_values(&m, &mut values).unwrap();
+        pid.outputs(&m, &mut activations, &mut values).unwrap();
         assert!(values.iter().all(|v| v.is_finite()), "{values:?}");
+        assert_eq!(activations, pid.activations(&m).unwrap());
     }
 }

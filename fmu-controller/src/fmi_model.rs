@@ -78,9 +78,15 @@ pub trait FmiController: Controller + Clone + Send + Sync + 'static {
     fn restore_state(&mut self, state: Self::State) -> Result<(), ControllerError>;
     /// The diagnostic outputs, in order.
     fn diagnostic_specs() -> Vec<DiagnosticSpec>;
-    /// Writes the values of the diagnostic outputs for measurement `m` to `out` (same order and length as
-    /// the specs), allocating nothing.
-    fn diagnostic_values(&self, m: &Measurement, out: &mut [f64]) -> Result<(), ControllerError>;
+    /// Writes the outputs for measurement `m`, allocating nothing: the activations (as
+    /// [`Controller::activations`]) to `activations` and the values of the diagnostic outputs to
+    /// `diagnostics` (same order and length as the specs), both from one evaluation.
+    fn outputs(
+        &self,
+        m: &Measurement,
+        activations: &mut [f64; 10],
+        diagnostics: &mut [f64],
+    ) -> Result<(), ControllerError>;
 }
 
 /// One controller FMU instance's model: the controller, its inputs and its current outputs.
@@ -108,9 +114,11 @@ impl<C: FmiController> ControllerFmu<C> {
 
     fn refresh_outputs(&mut self) -> Result<(), ControllerError> {
         self.outputs_current = false;
-        self.activations = self.controller.activations(&self.measurement)?;
-        self.controller
-            .diagnostic_values(&self.measurement, &mut self.diagnostics)?;
+        self.controller.outputs(
+            &self.measurement,
+            &mut self.activations,
+            &mut self.diagnostics,
+        )?;
         self.outputs_current = true;
         Ok(())
     }

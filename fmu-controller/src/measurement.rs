@@ -25,6 +25,18 @@ impl Measurement {
 
     /// Checks that every value is finite; the error names the FMU input (`node.Li.z` / `node.Li.z_dot`).
     pub fn validate(&self) -> Result<(), ControllerError> {
+        let mut values = self.z_mm.iter().chain(&self.z_dot_mm_per_s);
+        if values.all(|v| v.is_finite()) {
+            Ok(())
+        } else {
+            self.first_invalid()
+        }
+    }
+
+    /// The error of [`Measurement::validate`] for the first value that is not finite.
+    #[cold]
+    #[inline(never)]
+    fn first_invalid(&self) -> Result<(), ControllerError> {
         for (level, name) in LEVEL_NAMES.iter().enumerate() {
             for (value, what) in [
                 (self.z_mm[level], "z"),

@@ -265,6 +265,20 @@ impl PidController {
         Ok(std::array::from_fn(|level| self.command(m, level)))
     }
 
+    /// The activations (1, in [0, 1]) of the ten muscles for commands `u` (one per level): the
+    /// right muscle takes a positive command, the left a negative one.
+    pub fn activations_of(u: &[f64; 5]) -> [f64; 10] {
+        std::array::from_fn(|muscle| {
+            let u = u[muscle / 2];
+            // `+ 0.0` turns the −0.0 of clamping −0.0 into +0.0, so that "off" reads as 0.
+            if muscle % 2 == 1 {
+                u.clamp(0.0, 1.0) + 0.0
+            } else {
+                (-u).clamp(0.0, 1.0) + 0.0
+            }
+        })
+    }
+
     fn command(&self, m: &Measurement, level: usize) -> f64 {
         let (e, e_dot) = self.errors(m, level);
         let p = &self.params;
@@ -276,16 +290,7 @@ impl PidController {
 
 impl Controller for PidController {
     fn activations(&self, m: &Measurement) -> Result<[f64; 10], ControllerError> {
-        let u = self.commands(m)?;
-        Ok(std::array::from_fn(|muscle| {
-            let u = u[muscle / 2];
-            // `+ 0.0` turns the −0.0 of clamping −0.0 into +0.0, so that "off" reads as 0.
-            if muscle % 2 == 1 {
-                u.clamp(0.0, 1.0) + 0.0
-            } else {
-                (-u).clamp(0.0, 1.0) + 0.0
-            }
-        }))
+        Ok(Self::activations_of(&self.commands(m)?))
     }
 
     fn step(&mut self, m: &Measurement, h_s: f64) -> Result<(), ControllerError> {

@@ -24,7 +24,7 @@ use crate::measurement::{Measurement, validate_step};
 use crate::names::{N_LEVELS, N_MUSCLES, Side, level_of_muscle};
 use crate::parameters::Parameters;
 use critic::{CriticGains, ErrorSignals};
-use learning::{WeightRule, project_unit};
+use learning::WeightRule;
 use network::{FuzzyNetwork, InputGrades, activation};
 use serde::{Deserialize, Serialize};
 
@@ -89,6 +89,8 @@ pub struct MuscleDiagnostics {
 /// and those reads then cost nothing.
 #[derive(Clone, Copy, Debug)]
 struct Evaluated {
+    /// False while a step writes the outputs.
+    valid: bool,
     measurement: Measurement,
     diagnostics: [MuscleDiagnostics; N_MUSCLES],
 }
@@ -98,7 +100,8 @@ impl Evaluated {
     fn is_of(&self, m: &Measurement) -> bool {
         let same =
             |a: &[f64; 5], b: &[f64; 5]| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
-        same(&self.measurement.z_mm, &m.z_mm)
+        self.valid
+            && same(&self.measurement.z_mm, &m.z_mm)
             && same(&self.measurement.z_dot_mm_per_s, &m.z_dot_mm_per_s)
     }
 }
@@ -218,14 +221,11 @@ impl NeuroFuzzyController {
     /// The weight rule's constants for muscle `muscle`.
     pub fn weight_rule(&self, muscle: usize) -> WeightRule {
         let p = &self.params;
-        WeightRule {
-            eta_per_s: p.eta_per_s,
-            k_e_per_mm2: p.k_e_per_mm2[level_of_muscle(muscle)],
-            h1: p.h1,
-            h3_per_s: p.h3_per_s,
-            k_alpha: p.k_alpha,
-            jacobian_mm: Side::of_muscle(muscle).jacobian_sign(),
-        }
+        rule_of(
+            p,
+            p.k_e_per_mm2[level_of_muscle(muscle)],
+            Side::of_muscle(muscle),
+        )
     }
 
     /// The critic gains h1, h2, h3.
@@ -270,19 +270,29 @@ impl NeuroFuzzyController {
 
     /// The diagnostics of all ten controllers (r_e, ∫e, E of Eq. 5, α) for measurement `m`.
     pub fn diagnostics(&self, m: &Measurement) -> Result<[MuscleDiagnostics; 10], ControllerError> {
+        self.with_diagnostics(m, |diagnostics| *diagnostics)
+    }
+
+    /// `read` applied to [`Self::diagnostics`] of `m`, without copying those the last step kept.
+    pub(crate) fn with_diagnostics<R>(
+        &self,
+        m: &Measurement,
+        read: impl FnOnce(&[MuscleDiagnostics; N_MUSCLES]) -> R,
+    ) -> Result<R, ControllerError> {
+        // The kept measurement was validated by the step, and `is_of` compares bit for bit.
+        if let Some(evaluated) = &self.evaluated
+            && evaluated.is_of(m)
+        {
+            return Ok(read(&evaluated.diagnostics));
+        }
         m.validate()?;
-        Ok(match &self.evaluated {
-            Some(evaluated) if evaluated.is_of(m) => evaluated.diagnostics,
-            _ => {
-                let mut grades = [InputGrades::EMPTY; N_LEVELS];
-                for (level, grades) in grades.iter_mut().enumerate() {
-                    self.grade_inputs(m, level, grades);
-                }
-                self.evaluate(m, |muscle| {
-                    grades[level_of_muscle(muscle)].activation(&self.state.muscles[muscle].weights)
-                })
-            }
-        })
+        let mut grades = [InputGrades::EMPTY; N_LEVELS];
+        for (level, grades) in grades.iter_mut().enumerate() {
+            self.grade_inputs(m, level, grades);
+        }
+        Ok(read(&self.evaluate(m, |muscle| {
+            grades[level_of_muscle(muscle)].activation(&self.state.muscles[muscle].weights)
+        })))
     }
 
     /// The normalised membership grades of level `level`'s network inputs for measurement `m`, into
@@ -342,54 +352,80 @@ impl NeuroFuzzyController {
     }
 }
 
+/// The weight rule of parameters `p` for a muscle on `side` of a level with gain k_e = `k_e_per_mm2`.
+fn rule_of(p: &NeuroFuzzyParams, k_e_per_mm2: f64, side: Side) -> WeightRule {
+    WeightRule {
+        eta_per_s: p.eta_per_s,
+        k_e_per_mm2,
+        h1: p.h1,
+        h3_per_s: p.h3_per_s,
+        k_alpha: p.k_alpha,
+        jacobian_mm: side.jacobian_sign(),
+    }
+}
+
 impl Controller for NeuroFuzzyController {
     fn activations(&self, m: &Measurement) -> Result<[f64; 10], ControllerError> {
-        let diagnostics = self.diagnostics(m)?;
-        Ok(std::array::from_fn(|muscle| diagnostics[muscle].activation))
+        self.with_diagnostics(m, |diagnostics| {
+            std::array::from_fn(|muscle| diagnostics[muscle].activation)
+        })
     }
 
     fn step(&mut self, m: &Measurement, h_s: f64) -> Result<(), ControllerError> {
         m.validate()?;
         validate_step(h_s)?;
         let gains = self.critic_gains();
-        let rules = self.params.rule_count();
-        // Taken out for the step (an empty Vec in its place allocates nothing) and put back below.
-        let mut strengths = std::mem::take(&mut self.strengths);
+        let p = &self.params;
+        let rules = p.rule_count();
         let mut grades = InputGrades::EMPTY;
-        for (level, phi) in strengths.chunks_exact_mut(rules).enumerate() {
-            self.grade_inputs(m, level, &mut grades);
-            for (p, strength) in phi.iter_mut().zip(grades.strengths()) {
-                *p = strength;
-            }
+        // The kept outputs are written in place, valid again once the step is complete.
+        let evaluated = self.evaluated.get_or_insert(Evaluated {
+            valid: false,
+            measurement: *m,
+            diagnostics: [MuscleDiagnostics::ZERO; N_MUSCLES],
+        });
+        evaluated.valid = false;
+        let muscles = self.state.muscles.chunks_exact_mut(2);
+        let levels = self.strengths.chunks_exact_mut(rules).zip(muscles);
+        for (level, (phi, units)) in levels.enumerate() {
+            // Both muscles of a level see the same e and ė, so the same φ and critic signals.
+            let signals =
+                ErrorSignals::new(p.target_z_mm[level], m.z_mm[level], m.z_dot_mm_per_s[level]);
+            self.network
+                .grade_inputs(signals.error_mm, signals.error_rate_mm_per_s, &mut grades);
+            grades.write_strengths(phi);
             let phi_norm2: f64 = phi.iter().map(|p| p * p).sum();
+            let seen = signals.saturated(p.critic_error_limit_mm, p.error_rate_scale_mm_per_s);
+            let k_e = p.k_e_per_mm2[level];
             // The step factors depend on η, k_α, S and h, which the level's two muscles share.
-            let factors = self.weight_rule(2 * level).step_factors(phi_norm2, h_s);
-            for muscle in [2 * level, 2 * level + 1] {
-                let seen = self.critic_signals(m, muscle);
-                let rule = self.weight_rule(muscle);
-                let unit = &mut self.state.muscles[muscle];
+            let factors = rule_of(p, k_e, Side::Left).step_factors(phi_norm2, h_s);
+            let sides = [Side::Left, Side::Right];
+            let outputs = evaluated.diagnostics[2 * level..2 * level + 2].iter_mut();
+            for ((unit, side), d) in units.iter_mut().zip(sides).zip(outputs) {
+                let rule = rule_of(p, k_e, side);
                 let alpha = activation(&unit.weights, phi);
                 let r_e = gains.error_critic(&seen, unit.error_integral_mm_s);
                 let g = rule.displacement(&factors, r_e, alpha, seen.error_mm);
+                // The projected weights' activation, summed as `activation` does (from −0.0, in
+                // rule order), as the weights are written.
+                let mut alpha_after = -0.0;
                 for (w, p) in unit.weights.iter_mut().zip(&*phi) {
-                    *w += g * p;
+                    *w = (*w + g * p).clamp(0.0, 1.0);
+                    alpha_after += *w * p;
                 }
-                project_unit(&mut unit.weights);
+                let alpha_after = alpha_after.clamp(0.0, 1.0);
                 unit.error_integral_mm_s += seen.error_mm * h_s;
+                let r_e_after = gains.error_critic(&seen, unit.error_integral_mm_s);
+                *d = MuscleDiagnostics {
+                    r_e_mm: r_e_after,
+                    error_integral_mm_s: unit.error_integral_mm_s,
+                    cost: critic::cost(k_e, r_e_after, p.k_alpha, alpha_after),
+                    activation: alpha_after,
+                };
             }
         }
-        let diagnostics = self.evaluate(m, |muscle| {
-            let level = level_of_muscle(muscle);
-            activation(
-                &self.state.muscles[muscle].weights,
-                &strengths[level * rules..(level + 1) * rules],
-            )
-        });
-        self.evaluated = Some(Evaluated {
-            measurement: *m,
-            diagnostics,
-        });
-        self.strengths = strengths;
+        evaluated.measurement = *m;
+        evaluated.valid = true;
         Ok(())
     }
 

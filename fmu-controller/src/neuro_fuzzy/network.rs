@@ -140,6 +140,18 @@ impl InputGrades {
             .flat_map(move |ga| rate.iter().map(move |gb| ga * gb))
     }
 
+    /// Writes every firing strength φ_i to `out` (n² of them), as [`InputGrades::strengths`]
+    /// yields them.
+    #[inline]
+    pub fn write_strengths(&self, out: &mut [f64]) {
+        let n = self.n;
+        for (row, ga) in out.chunks_exact_mut(n).zip(&self.error[..n]) {
+            for (o, gb) in row.iter_mut().zip(&self.error_rate[..n]) {
+                *o = ga * gb;
+            }
+        }
+    }
+
     /// The activation α = Σ w_i φ_i (1) for weights `weights` (n² of them, each in [0, 1]), clamped as
     /// [`activation`] does: the same sum, term by term in rule order from −0.0 as `f64`'s `Sum`, so
     /// the same value bit for bit.
