@@ -110,9 +110,7 @@ impl BandMatrix {
 
     /// Adds `a · other` (same shape, not factored) to `self`.
     pub fn add_scaled(&mut self, a: f64, other: &BandMatrix) {
-        for (x, y) in self.data.iter_mut().zip(&other.data) {
-            *x += a * y;
-        }
+        axpy(&mut self.data, a, &other.data);
     }
 
     /// y = A x (before factorisation).
@@ -244,42 +242,70 @@ impl BandMatrix {
         let ld = kv + kl + 1;
         debug_assert_eq!(ld, self.ld);
         let data = &self.data[..n * ld];
+        let pivots = &self.pivots[..n];
         let b = &mut b[..n];
         // L: the row interchanges and the multipliers below the diagonal (offsets kv + 1 ..).
-        for (j, (col, &p)) in data.chunks_exact(ld).zip(&self.pivots[..n]).enumerate() {
+        for j in 0..n {
+            let p = pivots[j];
             if p != j {
                 b.swap(j, p);
             }
             let km = kl.min(n - 1 - j);
-            let (head, tail) = b.split_at_mut(j + 1);
-            let bj = head[j];
+            let bj = b[j];
             if bj != 0.0 && km > 0 {
-                if km == kl {
-                    for (bi, l) in tail[..kl].iter_mut().zip(&col[kv + 1..kv + 1 + kl]) {
-                        *bi -= l * bj;
-                    }
-                } else {
-                    for (bi, l) in tail[..km].iter_mut().zip(&col[kv + 1..kv + 1 + km]) {
-                        *bi -= l * bj;
-                    }
-                }
+                let l = &data[j * ld + kv + 1..j * ld + kv + 1 + km];
+                subtract_scaled(&mut b[j + 1..j + 1 + km], l, bj);
             }
         }
         // U: the diagonal at offset kv, rows j - kv .. j above it.
-        for (j, col) in data.chunks_exact(ld).enumerate().rev() {
-            let (head, tail) = b.split_at_mut(j);
-            tail[0] /= col[kv];
-            let bj = tail[0];
+        for j in (0..n).rev() {
+            let col = &data[j * ld..j * ld + kv + 1];
+            b[j] /= col[kv];
+            let bj = b[j];
             if bj != 0.0 {
-                if j >= kv {
-                    for (bi, u) in head[j - kv..].iter_mut().zip(&col[..kv]) {
-                        *bi -= u * bj;
-                    }
-                } else {
-                    for (bi, u) in head.iter_mut().zip(&col[kv - j..kv]) {
-                        *bi -= u * bj;
-                    }
-                }
+                let i0 = j.saturating_sub(kv);
+                subtract_scaled(&mut b[i0..j], &col[kv + i0 - j..kv], bj);
+            }
+        }
+    }
+}
+
+/// x += a y over the common length (separate slices: no aliasing checks in the loop).
+#[inline]
+fn axpy(x: &mut [f64], a: f64, y: &[f64]) {
+    for (x, y) in x.iter_mut().zip(y) {
+        *x += a * y;
+    }
+}
+
+/// x -= y · s (same lengths): the update of one column of a substitution. Columns of the
+/// half-bandwidth 5 are at most 10 long; those lengths run as fixed-length, unrolled loops.
+#[inline(always)]
+fn subtract_scaled(x: &mut [f64], y: &[f64], s: f64) {
+    #[inline(always)]
+    fn fixed<const L: usize>(x: &mut [f64], y: &[f64], s: f64) {
+        let x: &mut [f64; L] = x.try_into().unwrap();
+        let y: &[f64; L] = y.try_into().unwrap();
+        for i in 0..L {
+            x[i] -= y[i] * s;
+        }
+    }
+    debug_assert_eq!(x.len(), y.len());
+    match x.len() {
+        0 => {}
+        1 => fixed::<1>(x, y, s),
+        2 => fixed::<2>(x, y, s),
+        3 => fixed::<3>(x, y, s),
+        4 => fixed::<4>(x, y, s),
+        5 => fixed::<5>(x, y, s),
+        6 => fixed::<6>(x, y, s),
+        7 => fixed::<7>(x, y, s),
+        8 => fixed::<8>(x, y, s),
+        9 => fixed::<9>(x, y, s),
+        10 => fixed::<10>(x, y, s),
+        _ => {
+            for (x, y) in x.iter_mut().zip(y) {
+                *x -= y * s;
             }
         }
     }

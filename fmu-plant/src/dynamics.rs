@@ -249,48 +249,84 @@ enum StepFailure {
     Unstable { level: usize, deflection: f64 },
 }
 
-/// The start of a step: u_n, v_n, a_n.
-struct NewmarkFrom<'a> {
-    un: &'a [f64],
-    vn: &'a [f64],
-    an: &'a [f64],
-}
-
-/// What the kinematics of an iterate write: a, v and the α-point values uα, vα.
-struct NewmarkInto<'a> {
-    a: &'a mut [f64],
-    v: &'a mut [f64],
-    ua: &'a mut [f64],
-    va: &'a mut [f64],
-}
-
-/// Newmark kinematics of the iterate `u` from the step's start (distinct slices of one length,
-/// so the loop runs without bounds checks or aliasing checks).
+/// Newmark kinematics of the iterate `u` from the step's start (u_n, v_n, a_n): a, v and the
+/// α-point values uα, vα. The vectors are separate parameters (not fields of a struct) so that
+/// the compiler knows they do not overlap and runs the loop without aliasing checks.
+#[allow(clippy::too_many_arguments)]
 #[inline]
 fn newmark_kinematics(
-    from: NewmarkFrom<'_>,
+    un: &[f64],
+    vn: &[f64],
+    an: &[f64],
     u: &[f64],
-    into: NewmarkInto<'_>,
-    h: f64,
-    af: f64,
-    g: f64,
-    b: f64,
+    a: &mut [f64],
+    v: &mut [f64],
+    ua: &mut [f64],
+    va: &mut [f64],
+    coefficients: (f64, f64, f64, f64),
 ) {
+    let (h, af, g, b) = coefficients;
     let bh2 = b * h * h;
     let (ca, cg, cf) = (0.5 / b - 1.0, 1.0 - g, 1.0 - af);
     let n = u.len();
-    let (un, vn, an) = (&from.un[..n], &from.vn[..n], &from.an[..n]);
-    let (a, v, ua, va) = (
-        &mut into.a[..n],
-        &mut into.v[..n],
-        &mut into.ua[..n],
-        &mut into.va[..n],
-    );
+    let (un, vn, an) = (&un[..n], &vn[..n], &an[..n]);
+    let (a, v, ua, va) = (&mut a[..n], &mut v[..n], &mut ua[..n], &mut va[..n]);
     for i in 0..n {
         a[i] = (u[i] - un[i] - h * vn[i]) / bh2 - ca * an[i];
         v[i] = vn[i] + h * (cg * an[i] + g * a[i]);
         ua[i] = cf * u[i] + af * un[i];
         va[i] = cf * v[i] + af * vn[i];
+    }
+}
+
+// The loops over the dof vectors below take each vector as a parameter of its own: the compiler
+// then knows they do not overlap and runs them without aliasing checks.
+
+/// The predictor with the same acceleration: u = u_n + h v_n + h²/2 a_n.
+#[inline]
+fn predict(u: &mut [f64], un: &[f64], vn: &[f64], an: &[f64], h: f64) {
+    let hh = 0.5 * h * h;
+    let n = u.len();
+    let (un, vn, an) = (&un[..n], &vn[..n], &an[..n]);
+    for i in 0..n {
+        u[i] = un[i] + h * vn[i] + hh * an[i];
+    }
+}
+
+/// x += dx.
+#[inline]
+fn add_assign(x: &mut [f64], dx: &[f64]) {
+    for (x, dx) in x.iter_mut().zip(dx) {
+        *x += dx;
+    }
+}
+
+/// The mass-proportional damping force C0 v = α M v (diagonal M).
+#[inline]
+fn diagonal_damping_force(cv: &mut [f64], mass: &[f64], v: &[f64], alpha_per_s: f64) {
+    let n = cv.len();
+    let (mass, v) = (&mass[..n], &v[..n]);
+    for i in 0..n {
+        cv[i] = alpha_per_s * mass[i] * v[i];
+    }
+}
+
+/// r -= C0 v_α + M a_α with a_α = (1 - α_m) a + α_m a_n.
+#[inline]
+fn subtract_damping_and_inertia(
+    r: &mut [f64],
+    cv: &[f64],
+    mass: &[f64],
+    a: &[f64],
+    an: &[f64],
+    am: f64,
+) {
+    let cm = 1.0 - am;
+    let n = r.len();
+    let (cv, mass, a, an) = (&cv[..n], &mass[..n], &a[..n], &an[..n]);
+    for i in 0..n {
+        let a_alpha = cm * a[i] + am * an[i];
+        r[i] -= cv[i] + mass[i] * a_alpha;
     }
 }
 
@@ -622,16 +658,11 @@ impl Plant {
             beta: b,
             ..
         } = self.integrator;
-        let n = self.n_dofs();
         let p = &self.params;
         let t_alpha = t + (1.0 - af) * h;
         let bh2 = b * h * h;
         // Predictor: same acceleration.
-        let hh = 0.5 * h * h;
-        let (u, un, vn, an) = (&mut ws.u[..n], &ws.un[..n], &ws.vn[..n], &ws.an[..n]);
-        for i in 0..n {
-            u[i] = un[i] + h * vn[i] + hh * an[i];
-        }
+        predict(&mut ws.u, &ws.un, &ws.vn, &ws.an, h);
         // Coarse bound of the residual's round-off: the inertia term m a, formed from
         // (u - u_n - h v_n)/βh², with the largest lumped mass and (1 mm + |u|), at 1e-14 relative.
         let inertia_round_off = 1e-14 * self.max_mass / bh2;
@@ -691,9 +722,7 @@ impl Plant {
             prev_norm = norm;
             ws.jac.solve(&mut ws.r);
             report.newton_iterations += 1;
-            for (u, du) in ws.u[..n].iter_mut().zip(&ws.r[..n]) {
-                *u += du;
-            }
+            add_assign(&mut ws.u, &ws.r);
             // Increment criterion: a correction below `newton_increment_tolerance_mm` from a
             // residual already near the tolerance ends the iteration without another assembly.
             if norm <= 100.0 * tol && inf_norm(&ws.r) <= p.newton_increment_tolerance_mm {
@@ -765,22 +794,15 @@ impl Plant {
     #[inline]
     fn kinematics(ws: &mut Workspace, h: f64, af: f64, g: f64, b: f64) {
         newmark_kinematics(
-            NewmarkFrom {
-                un: &ws.un,
-                vn: &ws.vn,
-                an: &ws.an,
-            },
+            &ws.un,
+            &ws.vn,
+            &ws.an,
             &ws.u,
-            NewmarkInto {
-                a: &mut ws.a,
-                v: &mut ws.v,
-                ua: &mut ws.ua,
-                va: &mut ws.va,
-            },
-            h,
-            af,
-            g,
-            b,
+            &mut ws.a,
+            &mut ws.v,
+            &mut ws.ua,
+            &mut ws.va,
+            (h, af, g, b),
         );
     }
 
@@ -834,21 +856,17 @@ impl Plant {
         } else {
             self.assemble::<BandMatrix>(&ws.ua, Some(&ws.va), act, t_alpha, extra, &mut ws.r, None);
         }
-        let (mass, va, cv) = (&self.mass[..n], &ws.va[..n], &mut ws.cv[..n]);
         if self.damping_is_diagonal {
-            let a = self.params.rayleigh_alpha_per_s;
-            for i in 0..n {
-                cv[i] = a * mass[i] * va[i];
-            }
+            diagonal_damping_force(
+                &mut ws.cv,
+                &self.mass,
+                &ws.va,
+                self.params.rayleigh_alpha_per_s,
+            );
         } else {
-            self.damping0.mul_vec(va, cv);
+            self.damping0.mul_vec(&ws.va, &mut ws.cv);
         }
-        let cm = 1.0 - am;
-        let (a, an, r) = (&ws.a[..n], &ws.an[..n], &mut ws.r[..n]);
-        for i in 0..n {
-            let a_alpha = cm * a[i] + am * an[i];
-            r[i] -= cv[i] + mass[i] * a_alpha;
-        }
+        subtract_damping_and_inertia(&mut ws.r, &ws.cv, &self.mass, &ws.a, &ws.an, am);
     }
 
     /// The instability check on the converged (ws.u) state.
