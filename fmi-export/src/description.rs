@@ -2,6 +2,7 @@
 //! `modelDescription.xml` text (quick-xml) and its deterministic GUID. An instance needs the
 //! GUID, not the texts: those are written when first asked for.
 
+use crate::lifecycle::{Lifecycle, StateMask};
 use crate::logging::{Category, LOG_ALL, LOG_ALL_DESCRIPTION};
 use crate::model::{Model, ModelInfo};
 use crate::units::Unit;
@@ -28,6 +29,9 @@ pub struct Described<M> {
     /// Per value reference: the value references of the inputs the variable reads directly,
     /// ascending (empty for every variable that is not an output).
     pub direct_inputs: Vec<Vec<u32>>,
+    /// Per value reference: the lifecycle states in which the variable can be set
+    /// ([`Variable::settable_in`]), so that a set checks one bit per value.
+    settable: Vec<StateMask>,
     xml: OnceLock<String>,
     xml3: OnceLock<String>,
     guid: String,
@@ -47,10 +51,15 @@ impl<M: Model> Described<M> {
             "{{{}}}",
             uuid::Uuid::new_v5(&guid_namespace(), unguided.as_bytes())
         );
+        let settable = variables
+            .iter()
+            .map(|v| StateMask::filter(|state| v.settable_in(state).is_ok()))
+            .collect();
         Ok(Described {
             info,
             variables,
             direct_inputs,
+            settable,
             xml: OnceLock::new(),
             xml3: OnceLock::new(),
             guid,
@@ -124,6 +133,15 @@ impl<M> Described<M> {
     #[inline]
     pub fn variable(&self, vr: u32) -> Option<&Variable<M>> {
         self.variables.get(vr as usize)
+    }
+
+    /// The variable with value reference `vr` if it can be set in `state` (else None).
+    #[inline]
+    pub(crate) fn settable_variable(&self, vr: u32, state: Lifecycle) -> Option<&Variable<M>> {
+        match self.settable.get(vr as usize) {
+            Some(mask) if mask.contains(state) => self.variables.get(vr as usize),
+            _ => None,
+        }
     }
 
     /// Value reference of the variable named `name`.

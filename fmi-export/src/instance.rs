@@ -359,10 +359,28 @@ impl<M: Model> Instance<M> {
 
     #[inline]
     fn settable(&self, vr: u32, ty: ScalarType) -> Result<&'static Variable<M>, ModelError> {
-        let v = self.variable(vr, ty)?;
-        v.settable_in(self.adapter.lifecycle)
-            .map_err(ModelError::error)?;
-        Ok(v)
+        let description: &'static Described<M> = self.description;
+        match description.settable_variable(vr, self.adapter.lifecycle) {
+            Some(v) if v.kind.scalar_type() == ty => Ok(v),
+            _ => Err(self.not_settable(vr, ty)),
+        }
+    }
+
+    /// Why [`Instance::settable`] refuses `vr` (off the per-call path).
+    #[cold]
+    #[inline(never)]
+    fn not_settable(&self, vr: u32, ty: ScalarType) -> ModelError {
+        match self.variable(vr, ty) {
+            Err(e) => e,
+            Ok(v) => match v.settable_in(self.adapter.lifecycle) {
+                Err(message) => ModelError::error(message),
+                Ok(()) => ModelError::error(format!(
+                    "value reference {vr}: internal error, the settable table disagrees with the \
+                     variable \"{}\"",
+                    v.name
+                )),
+            },
+        }
     }
 
     /// `fmi2SetReal`: NaN is rejected for every variable, values outside [min, max] for parameters.

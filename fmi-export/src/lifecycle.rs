@@ -76,6 +76,15 @@ impl StateMask {
     pub const fn contains(self, state: Lifecycle) -> bool {
         self.0 & state.bit() != 0
     }
+    /// The states of `ALL` for which `test` holds.
+    pub(crate) fn filter(test: impl Fn(Lifecycle) -> bool) -> StateMask {
+        StateMask(
+            Lifecycle::ALL
+                .iter()
+                .filter(|s| test(**s))
+                .fold(0, |bits, s| bits | s.bit()),
+        )
+    }
     pub(crate) const fn of(states: &[Lifecycle]) -> StateMask {
         let mut bits = 0;
         let mut i = 0;
