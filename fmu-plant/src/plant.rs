@@ -299,18 +299,26 @@ impl Plant {
         let n = self.n_dofs();
         let f_int = &mut f_int[..n];
         f_int.iter_mut().for_each(|x| *x = 0.0);
+        // Element 0's dofs with S1's clamped three; every other element's six dofs are
+        // contiguous in `u` and are read there in place (a copy into a local array, stored
+        // in pieces and loaded in pairs, stalls the loads on the stores).
+        let first = self.element_dofs(0, u);
         for (e, el) in self.elements.iter().enumerate() {
-            let d = self.element_dofs(e, u);
+            let d: &[f64; 6] = if e == 0 {
+                &first
+            } else {
+                u[3 * e - 3..3 * e + 3].try_into().unwrap()
+            };
             // Local dof i of the element is global dof 3e - 3 + i (S1's three are dropped).
             let lo = if e == 0 { 3 } else { 0 };
             let base = 3 * e;
             let f = match tangent.as_mut() {
                 Some((sink, scale)) => {
-                    let (f, k) = el.force_and_tangent(&d);
+                    let (f, k) = el.force_and_tangent(d);
                     sink.add_element_block(base + lo - 3, lo, &k, *scale);
                     f
                 }
-                None => el.force(&d),
+                None => el.force(d),
             };
             if e == 0 {
                 for (x, fi) in f_int[..3].iter_mut().zip(&f[3..]) {
