@@ -25,7 +25,7 @@ use crate::names::{N_LEVELS, N_MUSCLES, Side, level_of_muscle};
 use crate::parameters::Parameters;
 use critic::{CriticGains, ErrorSignals};
 use learning::WeightRule;
-use network::{FuzzyNetwork, InputGrades, activation};
+use network::{Fixed, FuzzyNetwork, InputGrades, MembershipCount, Runtime, activation};
 use serde::{Deserialize, Serialize};
 
 /// The learned state of one SISO controller.
@@ -364,19 +364,12 @@ fn rule_of(p: &NeuroFuzzyParams, k_e_per_mm2: f64, side: Side) -> WeightRule {
     }
 }
 
-impl Controller for NeuroFuzzyController {
-    fn activations(&self, m: &Measurement) -> Result<[f64; 10], ControllerError> {
-        self.with_diagnostics(m, |diagnostics| {
-            std::array::from_fn(|muscle| diagnostics[muscle].activation)
-        })
-    }
-
-    fn step(&mut self, m: &Measurement, h_s: f64) -> Result<(), ControllerError> {
-        m.validate()?;
-        validate_step(h_s)?;
+impl NeuroFuzzyController {
+    /// [`Controller::step`] after its checks, with `n` membership functions per input.
+    fn step_levels(&mut self, m: &Measurement, h_s: f64, n: impl MembershipCount) {
         let gains = self.critic_gains();
         let p = &self.params;
-        let rules = p.rule_count();
+        let rules = n.get() * n.get();
         let mut grades = InputGrades::EMPTY;
         // The kept outputs are written in place, valid again once the step is complete.
         let evaluated = self.evaluated.get_or_insert(Evaluated {
@@ -387,13 +380,18 @@ impl Controller for NeuroFuzzyController {
         evaluated.valid = false;
         let muscles = self.state.muscles.chunks_exact_mut(2);
         let levels = self.strengths.chunks_exact_mut(rules).zip(muscles);
-        for (level, (phi, units)) in levels.enumerate() {
+        for (level, (phi, units)) in levels.enumerate().take(N_LEVELS) {
+            let phi = &mut phi[..rules];
             // Both muscles of a level see the same e and ė, so the same φ and critic signals.
             let signals =
                 ErrorSignals::new(p.target_z_mm[level], m.z_mm[level], m.z_dot_mm_per_s[level]);
-            self.network
-                .grade_inputs(signals.error_mm, signals.error_rate_mm_per_s, &mut grades);
-            grades.write_strengths(phi);
+            self.network.grade_inputs_with(
+                signals.error_mm,
+                signals.error_rate_mm_per_s,
+                &mut grades,
+                n,
+            );
+            grades.write_strengths_with(phi, n);
             let phi_norm2: f64 = phi.iter().map(|p| p * p).sum();
             let seen = signals.saturated(p.critic_error_limit_mm, p.error_rate_scale_mm_per_s);
             let k_e = p.k_e_per_mm2[level];
@@ -402,14 +400,15 @@ impl Controller for NeuroFuzzyController {
             let sides = [Side::Left, Side::Right];
             let outputs = evaluated.diagnostics[2 * level..2 * level + 2].iter_mut();
             for ((unit, side), d) in units.iter_mut().zip(sides).zip(outputs) {
+                let weights = &mut unit.weights[..rules];
                 let rule = rule_of(p, k_e, side);
-                let alpha = activation(&unit.weights, phi);
+                let alpha = activation(weights, phi);
                 let r_e = gains.error_critic(&seen, unit.error_integral_mm_s);
                 let g = rule.displacement(&factors, r_e, alpha, seen.error_mm);
                 // The projected weights' activation, summed as `activation` does (from −0.0, in
                 // rule order), as the weights are written.
                 let mut alpha_after = -0.0;
-                for (w, p) in unit.weights.iter_mut().zip(&*phi) {
+                for (w, p) in weights.iter_mut().zip(&*phi) {
                     *w = (*w + g * p).clamp(0.0, 1.0);
                     alpha_after += *w * p;
                 }
@@ -426,11 +425,80 @@ impl Controller for NeuroFuzzyController {
         }
         evaluated.measurement = *m;
         evaluated.valid = true;
+    }
+}
+
+impl Controller for NeuroFuzzyController {
+    fn activations(&self, m: &Measurement) -> Result<[f64; 10], ControllerError> {
+        self.with_diagnostics(m, |diagnostics| {
+            std::array::from_fn(|muscle| diagnostics[muscle].activation)
+        })
+    }
+
+    fn step(&mut self, m: &Measurement, h_s: f64) -> Result<(), ControllerError> {
+        m.validate()?;
+        validate_step(h_s)?;
+        // The usual partitions with their count as a constant (loops of known length), any
+        // other with it as a value: the same arithmetic either way.
+        match self.network.membership_count() {
+            2 => self.step_levels(m, h_s, Fixed::<2>),
+            3 => self.step_levels(m, h_s, Fixed::<3>),
+            n => self.step_levels(m, h_s, Runtime(n)),
+        }
         Ok(())
     }
 
     fn reset(&mut self) {
         self.state = NeuroFuzzyState::of(&self.params);
         self.evaluated = None;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The step's kept outputs (loops of constant length for n = 2, 3; of run-time length
+    /// otherwise) equal, bit for bit, those evaluated afresh from the state it leaves.
+    #[test]
+    fn the_kept_outputs_of_a_step_are_those_evaluated_afresh() {
+        for n in [2, 3, 4] {
+            let params = NeuroFuzzyParams {
+                membership_count: n,
+                ..NeuroFuzzyParams::default()
+            };
+            let mut controller = NeuroFuzzyController::new(params).unwrap();
+            let mut m = Measurement::at_rest(crate::names::TABLE2_TARGET_Z_MM);
+            for k in 0..50 {
+                for level in 0..N_LEVELS {
+                    let phase = (k * (level + 1)) as f64 * 0.37;
+                    m.z_mm[level] += 0.8 * phase.sin();
+                    m.z_dot_mm_per_s[level] = 30.0 * phase.cos();
+                }
+                controller.step(&m, 1e-3).unwrap();
+                let kept = controller.diagnostics(&m).unwrap();
+                let mut afresh = controller.clone();
+                afresh.evaluated = None;
+                let fresh = afresh.diagnostics(&m).unwrap();
+                for (a, b) in kept.iter().zip(&fresh) {
+                    for (x, y) in [
+                        (a.r_e_mm, b.r_e_mm),
+                        (a.error_integral_mm_s, b.error_integral_mm_s),
+                        (a.cost, b.cost),
+                        (a.activation, b.activation),
+                    ] {
+                        assert_eq!(x.to_bits(), y.to_bits(), "n = {n}, step {k}");
+                    }
+                }
+            }
+            assert!(
+                controller
+                    .state()
+                    .muscles
+                    .iter()
+                    .any(|u| u.weights.iter().any(|w| *w > 0.0)),
+                "n = {n}: the weights never moved, so the test compared nothing"
+            );
+        }
     }
 }

@@ -55,20 +55,22 @@ impl FuzzyNetwork {
         self.centres.len()
     }
 
-    /// Membership grades of `x` normalised to sum 1, written to `out` (length n).
+    /// Membership grades of `x` normalised to sum 1, written to `out[..n]`, for `n` = the
+    /// network's n membership functions.
     ///
     /// Computed relative to the nearest centre (the largest grade is exp(0) = 1 before normalising), so no
     /// grade underflows to an all-zero row even for a narrow σ. The nearest centre's grade is that 1 exactly,
     /// so it costs no exponential.
-    fn normalised_grades(&self, x: f64, out: &mut [f64]) {
+    #[inline]
+    fn normalised_grades_with(&self, x: f64, out: &mut [f64], n: impl MembershipCount) {
+        let (centres, out) = (&self.centres[..n.get()], &mut out[..n.get()]);
         let two_var = 2.0 * self.width * self.width;
-        let nearest = self
-            .centres
+        let nearest = centres
             .iter()
             .map(|c| (x - c) * (x - c))
             .fold(f64::INFINITY, f64::min);
         let mut sum = 0.0;
-        for (o, c) in out.iter_mut().zip(&self.centres) {
+        for (o, c) in out.iter_mut().zip(centres) {
             let d2 = (x - c) * (x - c);
             *o = if d2 == nearest {
                 1.0
@@ -92,11 +94,24 @@ impl FuzzyNetwork {
 
     /// [`FuzzyNetwork::input_grades`] written into `grades` in place (no copy of the arrays).
     pub fn grade_inputs(&self, error_mm: f64, error_rate_mm_per_s: f64, grades: &mut InputGrades) {
-        let n = self.centres.len();
+        let n = Runtime(self.centres.len());
+        self.grade_inputs_with(error_mm, error_rate_mm_per_s, grades, n);
+    }
+
+    /// [`FuzzyNetwork::grade_inputs`] for `n` = the network's n membership functions per input.
+    #[inline]
+    pub(crate) fn grade_inputs_with(
+        &self,
+        error_mm: f64,
+        error_rate_mm_per_s: f64,
+        grades: &mut InputGrades,
+        n: impl MembershipCount,
+    ) {
+        debug_assert_eq!(n.get(), self.centres.len());
         let (e_hat, e_dot_hat) = self.normalised_inputs(error_mm, error_rate_mm_per_s);
-        grades.n = n;
-        self.normalised_grades(e_hat, &mut grades.error[..n]);
-        self.normalised_grades(e_dot_hat, &mut grades.error_rate[..n]);
+        grades.n = n.get();
+        self.normalised_grades_with(e_hat, &mut grades.error, n);
+        self.normalised_grades_with(e_dot_hat, &mut grades.error_rate, n);
     }
 
     /// Normalised firing strengths φ (length n², rule (a, b) at index a·n + b, a for ê, b for ė̂), which sum
@@ -106,6 +121,36 @@ impl FuzzyNetwork {
     pub fn firing_strengths(&self, error_mm: f64, error_rate_mm_per_s: f64) -> Vec<f64> {
         let grades = self.input_grades(error_mm, error_rate_mm_per_s);
         grades.strengths().collect()
+    }
+}
+
+/// The number n of membership functions per input, as a constant of the type ([`Fixed`]) or a
+/// value ([`Runtime`]): code generic over it runs the same arithmetic, with loops of known length
+/// for a constant.
+pub(crate) trait MembershipCount: Copy {
+    /// n.
+    fn get(self) -> usize;
+}
+
+/// n known when compiling.
+#[derive(Clone, Copy)]
+pub(crate) struct Fixed<const N: usize>;
+
+impl<const N: usize> MembershipCount for Fixed<N> {
+    #[inline(always)]
+    fn get(self) -> usize {
+        N
+    }
+}
+
+/// n known when running.
+#[derive(Clone, Copy)]
+pub(crate) struct Runtime(pub(crate) usize);
+
+impl MembershipCount for Runtime {
+    #[inline(always)]
+    fn get(self) -> usize {
+        self.0
     }
 }
 
@@ -141,12 +186,14 @@ impl InputGrades {
     }
 
     /// Writes every firing strength φ_i to `out` (n² of them), as [`InputGrades::strengths`]
-    /// yields them.
+    /// yields them, for `n` = the grades' n.
     #[inline]
-    pub fn write_strengths(&self, out: &mut [f64]) {
-        let n = self.n;
-        for (row, ga) in out.chunks_exact_mut(n).zip(&self.error[..n]) {
-            for (o, gb) in row.iter_mut().zip(&self.error_rate[..n]) {
+    pub(crate) fn write_strengths_with(&self, out: &mut [f64], n: impl MembershipCount) {
+        let n = n.get();
+        debug_assert_eq!(n, self.n);
+        let rate = &self.error_rate[..n];
+        for (row, ga) in out[..n * n].chunks_exact_mut(n).zip(&self.error[..n]) {
+            for (o, gb) in row.iter_mut().zip(rate) {
                 *o = ga * gb;
             }
         }
