@@ -333,11 +333,24 @@ fn subtract_damping_and_inertia(
 /// max |x_i| (NaN entries are skipped, as `f64::max` skips them; 0 for an empty slice).
 fn inf_norm(x: &[f64]) -> f64 {
     // |x_i| >= +0 and m >= +0, so "the larger, or m" is `m.max(|x_i|)` bit for bit, NaN
-    // included, in one comparison.
-    x.iter().fold(0.0f64, |m, v| {
+    // included, in one comparison. A maximum selects one of its operands, so it does not depend
+    // on the grouping: four running maxima (of every fourth entry) break the chain of dependent
+    // comparisons and give the same value.
+    #[inline(always)]
+    fn larger(m: f64, v: f64) -> f64 {
         let a = v.abs();
         if a > m { a } else { m }
-    })
+    }
+    let mut lanes = [0.0f64; 4];
+    let mut chunks = x.chunks_exact(4);
+    for c in &mut chunks {
+        for k in 0..4 {
+            lanes[k] = larger(lanes[k], c[k]);
+        }
+    }
+    let tail = chunks.remainder().iter().fold(0.0f64, |m, &v| larger(m, v));
+    let [a, b, c, d] = lanes;
+    larger(larger(larger(larger(tail, a), b), c), d)
 }
 
 /// Whether every entry is finite.

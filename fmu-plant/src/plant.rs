@@ -6,7 +6,7 @@ use std::sync::Mutex;
 use nalgebra::DMatrix;
 
 use crate::banded::BandMatrix;
-use crate::beam::{BeamElement, ElementTangent, Section};
+use crate::beam::{BeamElement, ElementForce, ElementTangent, Section};
 use crate::dynamics::{ExtraLoads, GeneralisedAlpha, Workspace};
 use crate::error::PlantError;
 use crate::mesh::Mesh;
@@ -298,39 +298,28 @@ impl Plant {
     ) {
         let n = self.n_dofs();
         let f_int = &mut f_int[..n];
-        f_int.iter_mut().for_each(|x| *x = 0.0);
-        // Element 0's dofs with S1's clamped three; every other element's six dofs are
-        // contiguous in `u` and are read there in place (a copy into a local array, stored
-        // in pieces and loaded in pairs, stalls the loads on the stores).
-        let first = self.element_dofs(0, u);
-        for (e, el) in self.elements.iter().enumerate() {
-            let d: &[f64; 6] = if e == 0 {
-                &first
-            } else {
-                u[3 * e - 3..3 * e + 3].try_into().unwrap()
-            };
-            // Local dof i of the element is global dof 3e - 3 + i (S1's three are dropped).
-            let lo = if e == 0 { 3 } else { 0 };
-            let base = 3 * e;
-            let f = match tangent.as_mut() {
-                Some((sink, scale)) => {
-                    let (f, k) = el.force_and_tangent(d);
-                    sink.add_element_block(base + lo - 3, lo, &k, *scale);
-                    f
-                }
-                None => el.force(d),
-            };
-            if e == 0 {
-                for (x, fi) in f_int[..3].iter_mut().zip(&f[3..]) {
-                    *x += fi;
-                }
-            } else {
-                let dst: &mut [f64; 6] = (&mut f_int[base - 3..base + 3]).try_into().unwrap();
-                for (x, fi) in dst.iter_mut().zip(&f) {
-                    *x += fi;
-                }
+        let Some((first, others)) = self.elements.split_first() else {
+            return;
+        };
+        // Node k's entries are (0 + the force of element k - 1 on it) + that of element k, as
+        // a sum into a zeroed vector gives them; the first term is carried in registers from one
+        // element to the next. Element 0's dofs start with S1's clamped three; every other
+        // element's six dofs are contiguous in `u` and read there in place. (Copying dofs into
+        // a local array, or adding into entries just written, stores values in pieces that are
+        // then loaded in pairs, and such loads stall on the stores.)
+        let f = element_force(0, first, &[0.0, 0.0, 0.0, u[0], u[1], u[2]], &mut tangent);
+        let mut carry = [0.0 + f[3], 0.0 + f[4], 0.0 + f[5]];
+        for (k, el) in others.iter().enumerate() {
+            let e = k + 1;
+            let d: &[f64; 6] = u[3 * e - 3..3 * e + 3].try_into().unwrap();
+            let f = element_force(e, el, d, &mut tangent);
+            let node: &mut [f64; 3] = (&mut f_int[3 * e - 3..3 * e]).try_into().unwrap();
+            for i in 0..3 {
+                node[i] = carry[i] + f[i];
+                carry[i] = 0.0 + f[3 + i];
             }
         }
+        f_int[n - 3..].copy_from_slice(&carry);
     }
 
     /// Net applied-minus-internal force `f_ext(t) + f_muscle(u, v, α) - f_int(u)` into `f_net`,
@@ -484,6 +473,28 @@ impl Plant {
     pub fn reference_stiffness(&self) -> DMatrix<f64> {
         let n = self.n_dofs();
         DMatrix::from_fn(n, n, |i, j| self.stiffness0.get(i, j))
+    }
+}
+
+/// Element `e`'s internal force at its dofs `d`, and its tangent into the sink if asked. Local
+/// dof i of element e is global dof 3e - 3 + i (S1's three are dropped). Always inlined: the
+/// force stays in registers (returned through memory, it is stored in pieces and loaded in pairs,
+/// and the loads stall on the stores).
+#[inline(always)]
+fn element_force<S: TangentSink>(
+    e: usize,
+    el: &BeamElement,
+    d: &[f64; 6],
+    tangent: &mut Option<(&mut S, f64)>,
+) -> ElementForce {
+    match tangent.as_mut() {
+        Some((sink, scale)) => {
+            let (f, k) = el.force_and_tangent(d);
+            let lo = if e == 0 { 3 } else { 0 };
+            sink.add_element_block(3 * e + lo - 3, lo, &k, *scale);
+            f
+        }
+        None => el.force(d),
     }
 }
 
