@@ -30,7 +30,7 @@ pub struct Described<M> {
     /// ascending (empty for every variable that is not an output).
     pub direct_inputs: Vec<Vec<u32>>,
     /// Per value reference: the lifecycle states in which the variable can be set
-    /// ([`Variable::settable_in`]), so that a set checks one bit per value.
+    /// ([`Variable::can_be_set_in`]), so that a set checks one bit per value.
     settable: Vec<StateMask>,
     xml: OnceLock<String>,
     xml3: OnceLock<String>,
@@ -53,7 +53,7 @@ impl<M: Model> Described<M> {
         );
         let settable = variables
             .iter()
-            .map(|v| StateMask::filter(|state| v.settable_in(state).is_ok()))
+            .map(|v| StateMask::filter(|state| v.can_be_set_in(state)))
             .collect();
         Ok(Described {
             info,

@@ -461,7 +461,16 @@ impl<M> Variable<M> {
     /// Whether the standard lets this variable be set in `state` (FMI 2.0 CS, section 4.2.4).
     #[inline]
     pub fn settable_in(&self, state: Lifecycle) -> Result<(), String> {
-        let ok = self.kind.has_setter()
+        if self.can_be_set_in(state) {
+            Ok(())
+        } else {
+            Err(self.not_settable_message(state))
+        }
+    }
+
+    /// Whether [`Variable::settable_in`] allows `state` (without the message of a refusal).
+    pub fn can_be_set_in(&self, state: Lifecycle) -> bool {
+        self.kind.has_setter()
             && match state {
                 Lifecycle::Instantiated | Lifecycle::InitializationMode => {
                     self.variability != Variability::Constant && self.has_start()
@@ -472,12 +481,7 @@ impl<M> Variable<M> {
                             && self.variability == Variability::Tunable)
                 }
                 _ => false,
-            };
-        if ok {
-            Ok(())
-        } else {
-            Err(self.not_settable_message(state))
-        }
+            }
     }
 
     /// Why [`Variable::settable_in`] refuses `state` (off the per-step path).
