@@ -254,7 +254,7 @@ impl BandMatrix {
             let bj = b[j];
             if bj != 0.0 && km > 0 {
                 let l = &data[j * ld + kv + 1..j * ld + kv + 1 + km];
-                subtract_scaled(&mut b[j + 1..j + 1 + km], l, bj);
+                subtract_scaled_from(b, j + 1, l, bj);
             }
         }
         // U: the diagonal at offset kv, rows j - kv .. j above it.
@@ -264,7 +264,7 @@ impl BandMatrix {
             let bj = b[j];
             if bj != 0.0 {
                 let i0 = j.saturating_sub(kv);
-                subtract_scaled(&mut b[i0..j], &col[kv + i0 - j..kv], bj);
+                subtract_scaled_from(b, i0, &col[kv + i0 - j..kv], bj);
             }
         }
     }
@@ -275,6 +275,21 @@ impl BandMatrix {
 fn axpy(x: &mut [f64], a: f64, y: &[f64]) {
     for (x, y) in x.iter_mut().zip(y) {
         *x += a * y;
+    }
+}
+
+/// b[start..start + y.len()] -= y · s, in pieces that begin at even indices of `b`: paired
+/// (vector) loads and stores then fall on the same pairs of entries in every column, and a
+/// load of a pair just stored (by the previous column, one entry up or down) is served from the
+/// store instead of waiting for it, as a pair straddling two stores would.
+#[inline(always)]
+fn subtract_scaled_from(b: &mut [f64], start: usize, y: &[f64], s: f64) {
+    let x = &mut b[start..start + y.len()];
+    if start % 2 == 1 && !x.is_empty() {
+        x[0] -= y[0] * s;
+        subtract_scaled(&mut x[1..], &y[1..], s);
+    } else {
+        subtract_scaled(x, y, s);
     }
 }
 
