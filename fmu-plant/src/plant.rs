@@ -294,8 +294,21 @@ impl Plant {
         &self,
         u: &[f64],
         f_int: &mut [f64],
+        tangent: Option<(&mut S, f64)>,
+    ) {
+        self.beam_assemble_signed::<S, false>(u, f_int, tangent);
+    }
+
+    /// As [`Plant::beam_assemble`], writing `-f_int` instead when `NEGATE` (the sign flipped as
+    /// each entry is stored, not in a second pass that would load the entries just stored).
+    #[inline(always)]
+    fn beam_assemble_signed<S: TangentSink, const NEGATE: bool>(
+        &self,
+        u: &[f64],
+        f_int: &mut [f64],
         mut tangent: Option<(&mut S, f64)>,
     ) {
+        let sign = |x: f64| if NEGATE { -x } else { x };
         let n = self.n_dofs();
         let f_int = &mut f_int[..n];
         let Some((first, others)) = self.elements.split_first() else {
@@ -315,11 +328,13 @@ impl Plant {
             let f = element_force(e, el, d, &mut tangent);
             let node: &mut [f64; 3] = (&mut f_int[3 * e - 3..3 * e]).try_into().unwrap();
             for i in 0..3 {
-                node[i] = carry[i] + f[i];
+                node[i] = sign(carry[i] + f[i]);
                 carry[i] = 0.0 + f[3 + i];
             }
         }
-        f_int[n - 3..].copy_from_slice(&carry);
+        for (x, c) in f_int[n - 3..].iter_mut().zip(carry) {
+            *x = sign(c);
+        }
     }
 
     /// Net applied-minus-internal force `f_ext(t) + f_muscle(u, v, α) - f_int(u)` into `f_net`,
@@ -339,11 +354,11 @@ impl Plant {
             Some(t) => (Some(t.sink), t.stiffness_scale, t.damping_scale),
             None => (None, 0.0, 0.0),
         };
+        // f_net = -f_int to start with.
         match sink.as_mut() {
-            Some(s) => self.beam_assemble(u, f_net, Some((&mut **s, ks))),
-            None => self.beam_assemble::<S>(u, f_net, None),
+            Some(s) => self.beam_assemble_signed::<S, true>(u, f_net, Some((&mut **s, ks))),
+            None => self.beam_assemble_signed::<S, true>(u, f_net, None),
         }
-        f_net.iter_mut().for_each(|x| *x = -*x);
         let lf = self.load_factor(time_s);
         for level in 0..N_LEVELS {
             let b = self.vertebra_dof[level];
