@@ -247,18 +247,25 @@ impl Call {
 
     /// The one guard: `Ok` when `state` allows this call, else the message that names the call, the
     /// current state and the states that would allow it.
+    #[inline]
     pub fn check(self, state: Lifecycle) -> Result<(), String> {
-        let allowed = self.allowed();
-        if allowed.contains(state) {
+        if self.allowed().contains(state) {
             Ok(())
         } else {
-            Err(format!(
-                "{} is not allowed in state {}; it is allowed in: {}",
-                self.c_name(),
-                state,
-                allowed.names()
-            ))
+            Err(self.refusal(state))
         }
+    }
+
+    /// The message of [`Call::check`] refusing `state` (off the per-call path).
+    #[cold]
+    #[inline(never)]
+    fn refusal(self, state: Lifecycle) -> String {
+        format!(
+            "{} is not allowed in state {}; it is allowed in: {}",
+            self.c_name(),
+            state,
+            self.allowed().names()
+        )
     }
 }
 
