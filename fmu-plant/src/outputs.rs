@@ -105,18 +105,22 @@ impl Plant {
     /// The vertebra nodes' part of [`Plant::outputs`].
     pub fn node_outputs(&self, state: &PlantState) -> [NodeOutput; N_LEVELS] {
         let (u, vel) = full_length(self.n_dofs(), state);
-        std::array::from_fn(|level| {
+        // Filled in place (`array::from_fn` returned each node through memory, stored in pieces
+        // and copied in pairs, a stall per copy).
+        let mut nodes = [NodeOutput::default(); N_LEVELS];
+        for (level, node) in nodes.iter_mut().enumerate() {
             let [bx, bz, bt] = self.vertebra_dofs(level);
             let x0 = self.reference_position_mm(level);
-            NodeOutput {
+            *node = NodeOutput {
                 x_mm: x0[0] + u[bx],
                 z_mm: x0[1] + u[bz],
                 theta_rad: u[bt],
                 x_dot_mm_per_s: vel[bx],
                 z_dot_mm_per_s: vel[bz],
                 theta_dot_rad_per_s: vel[bt],
-            }
-        })
+            };
+        }
+        nodes
     }
 
     /// The muscles' part of [`Plant::outputs`].
