@@ -245,26 +245,46 @@ impl BandMatrix {
         let pivots = &self.pivots[..n];
         let b = &mut b[..n];
         // L: the row interchanges and the multipliers below the diagonal (offsets kv + 1 ..).
+        // Entry j (`cur`), the next multiplier of a column, is kept in a register rather than
+        // stored and loaded back, as in the substitution with U below.
+        if n == 0 {
+            return;
+        }
+        let mut cur = b[0];
         for j in 0..n {
             let p = pivots[j];
             if p != j {
-                b.swap(j, p);
+                std::mem::swap(&mut cur, &mut b[p]);
             }
+            let bj = cur;
+            b[j] = bj;
+            if j + 1 == n {
+                break;
+            }
+            cur = b[j + 1];
             let km = kl.min(n - 1 - j);
-            let bj = b[j];
             if bj != 0.0 && km > 0 {
                 let l = &data[j * ld + kv + 1..j * ld + kv + 1 + km];
-                subtract_scaled_from(b, j + 1, l, bj);
+                cur -= l[0] * bj;
+                subtract_scaled_from(b, j + 2, &l[1..], bj);
             }
         }
-        // U: the diagonal at offset kv, rows j - kv .. j above it.
+        // U: the diagonal at offset kv, rows j - kv .. j above it. Entry j - 1, the next to be
+        // divided, is updated in a register (`next`) rather than stored and loaded back: the
+        // divisions form the chain that bounds the solve's speed.
+        let mut next = b[n - 1];
         for j in (0..n).rev() {
             let col = &data[j * ld..j * ld + kv + 1];
-            b[j] /= col[kv];
-            let bj = b[j];
-            if bj != 0.0 {
+            let bj = next / col[kv];
+            b[j] = bj;
+            if j == 0 {
+                break;
+            }
+            next = b[j - 1];
+            if bj != 0.0 && kv > 0 {
+                next -= col[kv - 1] * bj;
                 let i0 = j.saturating_sub(kv);
-                subtract_scaled_from(b, i0, &col[kv + i0 - j..kv], bj);
+                subtract_scaled_from(b, i0, &col[kv + i0 - j..kv - 1], bj);
             }
         }
     }
@@ -322,6 +342,167 @@ fn subtract_scaled(x: &mut [f64], y: &[f64], s: f64) {
             for (x, y) in x.iter_mut().zip(y) {
                 *x -= y * s;
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::BandMatrix;
+
+    /// The factorisation and solve as first written (entry-by-entry, LAPACK dgbtf2/dgbtrs
+    /// order): the reference the specialised loops must reproduce bit for bit.
+    fn reference_factor(a: &mut BandMatrix) -> bool {
+        let (n, kl, kv, ld) = (a.n, a.kl, a.ku + a.kl, a.ld);
+        let idx = |i: usize, j: usize| j * ld + kv + i - j;
+        for j in 0..n {
+            for r in 0..kl {
+                a.data[j * ld + r] = 0.0;
+            }
+        }
+        let mut ju = 0usize;
+        let mut ok = true;
+        for j in 0..n {
+            let km = kl.min(n - 1 - j);
+            let mut p = 0;
+            let mut best = a.data[idx(j, j)].abs();
+            for i in 1..=km {
+                let v = a.data[idx(j + i, j)].abs();
+                if v > best {
+                    best = v;
+                    p = i;
+                }
+            }
+            a.pivots[j] = j + p;
+            if best == 0.0 || !best.is_finite() {
+                ok = false;
+                continue;
+            }
+            ju = ju.max((j + kv - kl + p).min(n - 1));
+            if p != 0 {
+                for c in j..=ju {
+                    a.data.swap(idx(j, c), idx(j + p, c));
+                }
+            }
+            let inv = 1.0 / a.data[idx(j, j)];
+            for i in 1..=km {
+                a.data[idx(j + i, j)] *= inv;
+            }
+            for c in (j + 1)..=ju {
+                let ujc = a.data[idx(j, c)];
+                if ujc != 0.0 {
+                    for i in 1..=km {
+                        let l = a.data[idx(j + i, j)];
+                        a.data[idx(j + i, c)] -= l * ujc;
+                    }
+                }
+            }
+        }
+        a.factored = ok;
+        ok
+    }
+
+    fn reference_solve(a: &BandMatrix, b: &mut [f64]) {
+        let (n, kl, kv, ld) = (a.n, a.kl, a.ku + a.kl, a.ld);
+        for j in 0..n {
+            let p = a.pivots[j];
+            if p != j {
+                b.swap(j, p);
+            }
+            let km = kl.min(n - 1 - j);
+            let bj = b[j];
+            if bj != 0.0 {
+                for i in 1..=km {
+                    b[j + i] -= a.data[j * ld + kv + i] * bj;
+                }
+            }
+        }
+        for j in (0..n).rev() {
+            b[j] /= a.data[j * ld + kv];
+            let bj = b[j];
+            if bj != 0.0 {
+                for i in j.saturating_sub(kv)..j {
+                    b[i] -= a.data[j * ld + kv + i - j] * bj;
+                }
+            }
+        }
+    }
+
+    /// Deterministic pseudo-random numbers in [-1, 1) (64-bit LCG), with some exact zeros.
+    struct Lcg(u64);
+    impl Lcg {
+        fn next(&mut self) -> f64 {
+            self.0 = self
+                .0
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let x = (self.0 >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0;
+            if (self.0 >> 7).is_multiple_of(9) {
+                0.0
+            } else {
+                x
+            }
+        }
+    }
+
+    #[test]
+    fn specialised_factor_and_solve_match_the_entrywise_algorithm_bit_for_bit() {
+        let mut rng = Lcg(7);
+        for (kl, ku) in [(5, 5), (0, 0), (0, 3), (3, 0), (1, 2), (2, 4), (5, 1)] {
+            for n in [1, 2, 3, 6, 11, 15, 32] {
+                for _ in 0..4 {
+                    let mut a = BandMatrix::new(n, kl, ku);
+                    for j in 0..n {
+                        for i in j.saturating_sub(ku)..(j + kl + 1).min(n) {
+                            // Small diagonals, so that rows are interchanged.
+                            let scale = if i == j { 0.1 } else { 1.0 };
+                            a.add(i, j, scale * rng.next());
+                        }
+                    }
+                    let mut reference = a.clone();
+                    let ok = a.factor();
+                    assert_eq!(
+                        ok,
+                        reference_factor(&mut reference),
+                        "kl {kl} ku {ku} n {n}"
+                    );
+                    let bits =
+                        |m: &BandMatrix| m.data.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                    assert_eq!(bits(&a), bits(&reference), "factors, kl {kl} ku {ku} n {n}");
+                    assert_eq!(a.pivots, reference.pivots);
+                    if !ok {
+                        continue;
+                    }
+                    let rhs: Vec<f64> = (0..n).map(|_| rng.next()).collect();
+                    let (mut x, mut y) = (rhs.clone(), rhs);
+                    a.solve(&mut x);
+                    reference_solve(&reference, &mut y);
+                    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                    assert_eq!(bits(&x), bits(&y), "solution, kl {kl} ku {ku} n {n}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn element_blocks_add_what_entrywise_adds_add() {
+        let mut k = [[0.0; 6]; 6];
+        let mut rng = Lcg(11);
+        for row in &mut k {
+            for x in row.iter_mut() {
+                *x = rng.next();
+            }
+        }
+        for lo in [0, 3] {
+            let mut a = BandMatrix::new(9, 5, 5);
+            let mut b = a.clone();
+            a.add_block6(2, lo, &k, 0.75);
+            for i in lo..6 {
+                for j in lo..6 {
+                    b.add(2 + i - lo, 2 + j - lo, 0.75 * k[i][j]);
+                }
+            }
+            assert_eq!(a, b);
         }
     }
 }
