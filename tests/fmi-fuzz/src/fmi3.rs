@@ -1,5 +1,5 @@
 //! The FMI 3.0 functions of the driver ([`crate::driver`]): the `fmi3*` functions of an FMU's
-//! shared library bound as an importer binds them, instances with a recording `logMessage`, each
+//! shared library bound by the kit's [`Api3`], instances with a recording `logMessage`, each
 //! operation mapped to its `fmi3*` function, and the FMI 3.0 state table
 //! (`fmi_export::fmi3::lifecycle`).
 
@@ -8,115 +8,19 @@ use crate::driver::{
 };
 use crate::ops::{DependencyCount, Instantiation, NullArray, Op, StatusFunction, Unsupported};
 use crate::target::Version;
-use anyhow::{Context, Result};
 use fmi_export::fmi3::abi::*;
 use fmi_export::fmi3::lifecycle::Call3;
 use fmi_export::lifecycle::Lifecycle;
-use fmi_testkit::fmi3::record;
+use fmi_testkit::fmi3::{Api3, record};
 use fmi_testkit::log::Log;
 use fmi_testkit::{FmuState, Message};
 use std::ffi::{CStr, CString, c_char};
-use std::path::Path;
 use std::sync::Mutex;
 
 type Instance = fmi3Instance;
 type Env = fmi3InstanceEnvironment;
 type State = fmi3FMUState;
 type Vr = fmi3ValueReference;
-
-/// The `fmi3*` functions the driver calls, from one shared library (kept loaded while bound), each
-/// of the export layer's type of the standard's function (checked against `fmi3Functions.h`).
-/// Boolean outputs are read as bytes: a C `bool` other than 0 or 1 is a finding, not a Rust `bool`.
-pub struct Api3 {
-    _library: libloading::Library,
-    instantiate_co_simulation: fmi3InstantiateCoSimulationFn,
-    instantiate_model_exchange: fmi3InstantiateModelExchangeFn,
-    instantiate_scheduled_execution: fmi3InstantiateScheduledExecutionFn,
-    free_instance: fmi3FreeInstanceFn,
-    set_debug_logging: fmi3SetDebugLoggingFn,
-    enter_initialization_mode: fmi3EnterInitializationModeFn,
-    exit_initialization_mode: fmi3ExitInitializationModeFn,
-    terminate: fmi3TerminateFn,
-    reset: fmi3ResetFn,
-    enter_event_mode: fmi3EnterEventModeFn,
-    enter_configuration_mode: fmi3EnterConfigurationModeFn,
-    get_float64: fmi3GetFloat64Fn,
-    set_float64: fmi3SetFloat64Fn,
-    get_int32: fmi3GetInt32Fn,
-    set_int32: fmi3SetInt32Fn,
-    get_boolean: fmi3GetBooleanFn,
-    set_boolean: fmi3SetBooleanFn,
-    get_string: fmi3GetStringFn,
-    set_string: fmi3SetStringFn,
-    get_float32: fmi3GetFloat32Fn,
-    get_clock: fmi3GetClockFn,
-    get_number_of_variable_dependencies: fmi3GetNumberOfVariableDependenciesFn,
-    get_variable_dependencies: fmi3GetVariableDependenciesFn,
-    get_fmu_state: fmi3GetFMUStateFn,
-    set_fmu_state: fmi3SetFMUStateFn,
-    free_fmu_state: fmi3FreeFMUStateFn,
-    serialized_fmu_state_size: fmi3SerializedFMUStateSizeFn,
-    serialize_fmu_state: fmi3SerializeFMUStateFn,
-    deserialize_fmu_state: fmi3DeserializeFMUStateFn,
-    get_directional_derivative: fmi3GetDirectionalDerivativeFn,
-    get_adjoint_derivative: fmi3GetAdjointDerivativeFn,
-    get_output_derivatives: fmi3GetOutputDerivativesFn,
-    update_discrete_states: fmi3UpdateDiscreteStatesFn,
-    do_step: fmi3DoStepFn,
-}
-
-impl Api3 {
-    /// Loads the shared library at `path` and binds the functions.
-    pub fn load(path: &Path) -> Result<Api3> {
-        // SAFETY: loading one of the workspace's FMU libraries, whose initialisers are Rust's.
-        let library = unsafe { libloading::Library::new(path) }
-            .with_context(|| format!("loading {}", path.display()))?;
-        macro_rules! f {
-            ($name:literal) => {
-                // SAFETY: each function is bound to its type in fmi3FunctionTypes.h.
-                *unsafe { library.get(concat!($name, "\0").as_bytes()) }
-                    .with_context(|| format!("{} lacks {}", path.display(), $name))?
-            };
-        }
-        Ok(Api3 {
-            instantiate_co_simulation: f!("fmi3InstantiateCoSimulation"),
-            instantiate_model_exchange: f!("fmi3InstantiateModelExchange"),
-            instantiate_scheduled_execution: f!("fmi3InstantiateScheduledExecution"),
-            free_instance: f!("fmi3FreeInstance"),
-            set_debug_logging: f!("fmi3SetDebugLogging"),
-            enter_initialization_mode: f!("fmi3EnterInitializationMode"),
-            exit_initialization_mode: f!("fmi3ExitInitializationMode"),
-            terminate: f!("fmi3Terminate"),
-            reset: f!("fmi3Reset"),
-            enter_event_mode: f!("fmi3EnterEventMode"),
-            enter_configuration_mode: f!("fmi3EnterConfigurationMode"),
-            get_float64: f!("fmi3GetFloat64"),
-            set_float64: f!("fmi3SetFloat64"),
-            get_int32: f!("fmi3GetInt32"),
-            set_int32: f!("fmi3SetInt32"),
-            get_boolean: f!("fmi3GetBoolean"),
-            set_boolean: f!("fmi3SetBoolean"),
-            get_string: f!("fmi3GetString"),
-            set_string: f!("fmi3SetString"),
-            get_float32: f!("fmi3GetFloat32"),
-            get_clock: f!("fmi3GetClock"),
-            get_number_of_variable_dependencies: f!("fmi3GetNumberOfVariableDependencies"),
-            get_variable_dependencies: f!("fmi3GetVariableDependencies"),
-            get_fmu_state: f!("fmi3GetFMUState"),
-            set_fmu_state: f!("fmi3SetFMUState"),
-            free_fmu_state: f!("fmi3FreeFMUState"),
-            serialized_fmu_state_size: f!("fmi3SerializedFMUStateSize"),
-            serialize_fmu_state: f!("fmi3SerializeFMUState"),
-            deserialize_fmu_state: f!("fmi3DeserializeFMUState"),
-            get_directional_derivative: f!("fmi3GetDirectionalDerivative"),
-            get_adjoint_derivative: f!("fmi3GetAdjointDerivative"),
-            get_output_derivatives: f!("fmi3GetOutputDerivatives"),
-            update_discrete_states: f!("fmi3UpdateDiscreteStates"),
-            do_step: f!("fmi3DoStep"),
-            _library: library,
-        })
-    }
-}
 
 /// A byte the FMU writes a C `bool` into, as the functions' `bool*` (read back as the byte, since
 /// a value other than 0 or 1 is not a Rust `bool`).

@@ -1,16 +1,17 @@
 //! One FMU under fuzzing, from its packaged archive: the shared library extracted to a private
 //! folder and bound as its FMI version says (FMI 2.0 through the kit's FFI loader, FMI 3.0 through
-//! [`crate::fmi3::Api3`]), and what its modelDescription.xml declares (the FMI version, the
+//! [`fmi_testkit::fmi3::Api3`]), and what its modelDescription.xml declares (the FMI version, the
 //! variables with their ranges and starts, the GUID or instantiation token, FMI 3.0's `time`, the
 //! default step and the largest communication step it supports), read from the archive, not from
 //! the crate that built it.
 
 use crate::driver::Functions;
 use crate::fmi2::Fmi2;
-use crate::fmi3::{Api3, Fmi3};
+use crate::fmi3::Fmi3;
 use anyhow::{Context, Result, anyhow, bail};
 use fmi_export::variables::ScalarType;
 use fmi_export::{Causality, Variability};
+use fmi_testkit::fmi3::Api3;
 use fmi_testkit::layout::{Layout, Variable};
 use fmi_testkit::{Api, Fmu};
 use quick_xml::XmlVersion;
@@ -98,7 +99,7 @@ impl Target {
                 std::fs::create_dir_all(&resources)
                     .with_context(|| format!("creating {}", resources.display()))?;
                 Box::new(Fmi3 {
-                    api: Api3::load(&library)?,
+                    api: Api3::try_load(&library).map_err(|e| anyhow!(e))?,
                     token: layout.guid.clone(),
                     resources: format!("{}/", resources.display()),
                 })

@@ -14,7 +14,7 @@ use std::cell::Cell;
 use std::ffi::CString;
 use std::sync::Mutex;
 
-/// The FMI 3.0 functions the kit calls, bound from one library.
+/// The FMI 3.0 functions the kit and the fuzzer call, bound from one library.
 pub struct Api3 {
     /// The loaded library, kept loaded while bound.
     pub library: libloading::Library,
@@ -56,22 +56,61 @@ pub struct Api3 {
     pub deserialize_fmu_state: fmi3DeserializeFMUStateFn,
     /// `fmi3DoStep`.
     pub do_step: fmi3DoStepFn,
+    /// `fmi3InstantiateModelExchange`.
+    pub instantiate_model_exchange: fmi3InstantiateModelExchangeFn,
+    /// `fmi3InstantiateScheduledExecution`.
+    pub instantiate_scheduled_execution: fmi3InstantiateScheduledExecutionFn,
+    /// `fmi3EnterEventMode`.
+    pub enter_event_mode: fmi3EnterEventModeFn,
+    /// `fmi3EnterConfigurationMode`.
+    pub enter_configuration_mode: fmi3EnterConfigurationModeFn,
+    /// `fmi3GetBoolean`.
+    pub get_boolean: fmi3GetBooleanFn,
+    /// `fmi3SetBoolean`.
+    pub set_boolean: fmi3SetBooleanFn,
+    /// `fmi3GetString`.
+    pub get_string: fmi3GetStringFn,
+    /// `fmi3SetString`.
+    pub set_string: fmi3SetStringFn,
+    /// `fmi3GetFloat32`.
+    pub get_float32: fmi3GetFloat32Fn,
+    /// `fmi3GetClock`.
+    pub get_clock: fmi3GetClockFn,
+    /// `fmi3GetNumberOfVariableDependencies`.
+    pub get_number_of_variable_dependencies: fmi3GetNumberOfVariableDependenciesFn,
+    /// `fmi3GetVariableDependencies`.
+    pub get_variable_dependencies: fmi3GetVariableDependenciesFn,
+    /// `fmi3GetDirectionalDerivative`.
+    pub get_directional_derivative: fmi3GetDirectionalDerivativeFn,
+    /// `fmi3GetAdjointDerivative`.
+    pub get_adjoint_derivative: fmi3GetAdjointDerivativeFn,
+    /// `fmi3GetOutputDerivatives`.
+    pub get_output_derivatives: fmi3GetOutputDerivativesFn,
+    /// `fmi3UpdateDiscreteStates`.
+    pub update_discrete_states: fmi3UpdateDiscreteStatesFn,
 }
 
 impl Api3 {
     /// Loads the shared library at `path` and binds the functions; panics naming a missing one.
     pub fn load(path: &std::path::Path) -> Api3 {
+        Api3::try_load(path).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    /// Loads the shared library at `path` and binds the functions; `Err` saying which library
+    /// failed to load or which function it lacks.
+    pub fn try_load(path: &std::path::Path) -> Result<Api3, String> {
         // SAFETY: loading one of the workspace's FMU libraries, whose initialisers are Rust's.
         let lib = unsafe { libloading::Library::new(path) }
-            .unwrap_or_else(|e| panic!("load {}: {e}", path.display()));
+            .map_err(|e| format!("loading {}: {e}", path.display()))?;
         macro_rules! f {
             ($name:literal) => {
-                // SAFETY: export_fmi3! binds every exported function to exactly this abi type.
+                // SAFETY: each function is bound to its abi type, that of fmi3FunctionTypes.h
+                // (and the one export_fmi3! exports it with).
                 *unsafe { lib.get(concat!($name, "\0").as_bytes()) }
-                    .unwrap_or_else(|e| panic!("{} lacks {}: {e}", path.display(), $name))
+                    .map_err(|e| format!("{} lacks {}: {e}", path.display(), $name))?
             };
         }
-        Api3 {
+        Ok(Api3 {
             get_version: f!("fmi3GetVersion"),
             set_debug_logging: f!("fmi3SetDebugLogging"),
             instantiate_co_simulation: f!("fmi3InstantiateCoSimulation"),
@@ -91,8 +130,24 @@ impl Api3 {
             serialize_fmu_state: f!("fmi3SerializeFMUState"),
             deserialize_fmu_state: f!("fmi3DeserializeFMUState"),
             do_step: f!("fmi3DoStep"),
+            instantiate_model_exchange: f!("fmi3InstantiateModelExchange"),
+            instantiate_scheduled_execution: f!("fmi3InstantiateScheduledExecution"),
+            enter_event_mode: f!("fmi3EnterEventMode"),
+            enter_configuration_mode: f!("fmi3EnterConfigurationMode"),
+            get_boolean: f!("fmi3GetBoolean"),
+            set_boolean: f!("fmi3SetBoolean"),
+            get_string: f!("fmi3GetString"),
+            set_string: f!("fmi3SetString"),
+            get_float32: f!("fmi3GetFloat32"),
+            get_clock: f!("fmi3GetClock"),
+            get_number_of_variable_dependencies: f!("fmi3GetNumberOfVariableDependencies"),
+            get_variable_dependencies: f!("fmi3GetVariableDependencies"),
+            get_directional_derivative: f!("fmi3GetDirectionalDerivative"),
+            get_adjoint_derivative: f!("fmi3GetAdjointDerivative"),
+            get_output_derivatives: f!("fmi3GetOutputDerivatives"),
+            update_discrete_states: f!("fmi3UpdateDiscreteStates"),
             library: lib,
-        }
+        })
     }
 }
 
